@@ -1,0 +1,18 @@
+/* bearingsim.h - the public API of the bearingsim core library, in one include. */
+#ifndef BS_BEARINGSIM_H
+#define BS_BEARINGSIM_H
+
+#include "bearingsim/status.h"
+#include "bearingsim/scenario.h"
+#include "bearingsim/params.h"
+#include "bearingsim/geometry.h"
+#include "bearingsim/model.h"
+#include "bearingsim/trace.h"
+#include "bearingsim/solver.h"
+#include "bearingsim/metrics.h"
+#include "bearingsim/spectrum.h"
+#include "bearingsim/run.h"
+
+#define BS_VERSION "0.1.0"
+
+#endif /* BS_BEARINGSIM_H */

@@ -1,0 +1,87 @@
+/*
+ * model.h - the 2-DOF Hertzian contact model, eqs. (1), (4)-(7) of MODEL.md.
+ *
+ * State s = {x, y, vx, vy} (m, m/s) of the inner-race centre; derivative
+ * ds = {vx, vy, ax, ay}.  Y points up, the load W acts in -Y.
+ * A bs_model is a small value computed once from a scenario; evaluating it
+ * touches no global state, so any number of threads can share one.
+ */
+#ifndef BS_MODEL_H
+#define BS_MODEL_H
+
+#include <stdint.h>
+#include "bearingsim/geometry.h"
+
+/* Membership mask meaning "decide per evaluation time" (the paper's way). */
+#define BS_MEMBERSHIP_BY_TIME UINT64_MAX
+
+typedef struct bs_model {
+	int balls;                  /* Z */
+	double stiffness;           /* K, N/m^1.5 */
+	double damping;             /* C, N s/m */
+	double inv_mass;            /* 1/M, 1/kg */
+	double load;                /* W, N */
+	double clearance;           /* gamma, m */
+	double omega_cage;          /* rad/s */
+	int shape;                  /* bs_defect_shape */
+	double drop;                /* Dmax used, m */
+	double alpha;               /* defect centre angle, rad, in [0, 2 pi) */
+	double half_span;           /* half the angular span, rad */
+	double sin_half_span;       /* sin(half_span): in defect when |sin(theta - alpha)| <= it */
+	double cos_alpha, sin_alpha;
+	double ball_cos[BS_MAX_BALLS]; /* cos, sin of 2 pi (i-1)/Z */
+	double ball_sin[BS_MAX_BALLS];
+} bs_model;
+
+/* Build the model of a validated scenario with its derived quantities. */
+void bs_model_init(bs_model *m, const bs_scenario *sc, const bs_derived *d);
+
+/*
+ * Ball positions at one instant: cos and sin of theta_i(t) for every ball,
+ * and which balls are inside the defect (bit i-1 set).  Computing them once
+ * per distinct time lets the RK4 stages that share a time share them.
+ */
+typedef struct bs_balls {
+	double t;                       /* s */
+	double c[BS_MAX_BALLS];
+	double s[BS_MAX_BALLS];
+	uint64_t in_defect;
+} bs_balls;
+
+/* Fill b for time t (s): one sincos for the cage, rotations for the rest. */
+void bs_model_balls(const bs_model *m, double t, bs_balls *b);
+
+/* Same, from the cage angle's cos and sin supplied by the caller (no trig). */
+void bs_model_balls_from(const bs_model *m, double t, double cage_cos,
+			 double cage_sin, bs_balls *b);
+
+/*
+ * Eq. (7): the state derivative at the balls' instant.  membership selects
+ * which balls are in the defect: BS_MEMBERSHIP_BY_TIME uses b->in_defect,
+ * any other mask overrides it (edge-aligned steps fix it for a whole step,
+ * so a step that ends on an edge sees the one-sided limit).
+ * Returns the number of balls in contact.
+ */
+int bs_model_deriv(const bs_model *m, const bs_balls *b, uint64_t membership,
+		   const double s[4], double ds[4]);
+
+/* Convenience: bs_model_balls + bs_model_deriv at time t, membership by time. */
+int bs_model_eval(const bs_model *m, double t, const double s[4], double ds[4]);
+
+/*
+ * Defect drop Delta_d (m) of eq. (4) for a ball at angle theta (rad), taking
+ * the ball as inside the defect whether or not it is (callers decide that).
+ */
+double bs_model_drop(const bs_model *m, double theta);
+
+/*
+ * Time (s) of the first defect edge strictly after t + guard, where any ball
+ * enters or leaves the defect; INFINITY when there is no defect.  Edges are
+ * exact in closed form because theta_i is linear in t (eq. 1).
+ */
+double bs_model_next_edge(const bs_model *m, double t, double guard);
+
+/* Balls inside the defect at the middle of (t0, t1), as a membership mask. */
+uint64_t bs_model_membership(const bs_model *m, double t0, double t1);
+
+#endif /* BS_MODEL_H */

@@ -1,0 +1,80 @@
+/*
+ * params.h - the one parameter table.
+ *
+ * Each row names one scenario parameter as users write it ("defect.length_mm":
+ * the name carries the display unit), says where it lives in bs_scenario, how
+ * to convert display units to SI, and its default, range, TUI step and help.
+ * Config loading, validation, --set overrides, the TUI form, `bearingsim
+ * params` and the README's parameter list are all generated from it.
+ */
+#ifndef BS_PARAMS_H
+#define BS_PARAMS_H
+
+#include <stddef.h>
+#include "bearingsim/scenario.h"
+
+typedef enum bs_param_type {
+	BS_PARAM_DOUBLE,   /* double in the struct, SI = display * scale */
+	BS_PARAM_INT,      /* int in the struct, no scaling */
+	BS_PARAM_CHOICE    /* int in the struct, an index into choices[] */
+} bs_param_type;
+
+enum bs_param_flags {
+	BS_PARAM_ZERO_AUTO = 1 << 0, /* 0 means "derive it"; the range applies otherwise */
+	BS_PARAM_LOG_STEP  = 1 << 1  /* +/- multiply/divide by step instead of adding */
+};
+
+typedef struct bs_param {
+	const char *key;      /* "group.name_unit", as in files and --set */
+	const char *unit;     /* display unit, "mm", "um", "N/m^1.5", "" */
+	bs_param_type type;
+	size_t offset;        /* offsetof(bs_scenario, ...) */
+	double scale;         /* SI value = display value * scale (1 for INT/CHOICE) */
+	double def;           /* default, display unit (choice index for CHOICE) */
+	double min, max;      /* allowed closed range, display unit */
+	double step;          /* TUI increment, display unit (factor if LOG_STEP) */
+	const char *const *choices; /* NULL-terminated names, CHOICE only */
+	unsigned flags;       /* bs_param_flags */
+	const char *help;     /* one line, no trailing period */
+} bs_param;
+
+/* The table, in display order (grouped by section); *count gets its length. */
+const bs_param *bs_params(size_t *count);
+
+/* Row with this exact key, or NULL. */
+const bs_param *bs_param_find(const char *key);
+
+/* Current value in display units (choice index for CHOICE). */
+double bs_param_get(const bs_scenario *sc, const bs_param *p);
+
+/*
+ * Set a value given in display units (choice index for CHOICE), range-checked.
+ * Returns BS_OK, BS_ERR_TYPE (non-integer for INT/CHOICE) or BS_ERR_RANGE;
+ * sc is unchanged on error.
+ */
+int bs_param_set(bs_scenario *sc, const bs_param *p, double value, bs_error *err);
+
+/*
+ * Parse text as the parameter's value and set it: a number for DOUBLE/INT
+ * (no trailing garbage), a choice name for CHOICE.  Errors as bs_param_set,
+ * plus BS_ERR_PARSE for text that is not a number.
+ */
+int bs_param_set_text(bs_scenario *sc, const bs_param *p, const char *text,
+		      bs_error *err);
+
+/*
+ * Parse "key=value" (as given to --set) and apply it.  BS_ERR_PARSE when '='
+ * is missing, BS_ERR_UNKNOWN_KEY when the key is not in the table.
+ */
+int bs_param_assign(bs_scenario *sc, const char *assignment, bs_error *err);
+
+/* Write the current value as text ("0.5", "halfsine"); returns snprintf's count. */
+int bs_param_format(const bs_scenario *sc, const bs_param *p, char *buf, size_t size);
+
+/* Write the allowed range as text ("0.01 to 2.5 mm", "none|rectangular|halfsine"). */
+int bs_param_format_range(const bs_param *p, char *buf, size_t size);
+
+/* Index of choice name in p->choices, or -1. */
+int bs_param_choice_index(const bs_param *p, const char *name);
+
+#endif /* BS_PARAMS_H */

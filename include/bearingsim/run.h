@@ -1,0 +1,66 @@
+/*
+ * run.h - one complete run: derive, integrate, analyse.
+ *
+ * bs_run() is what front-ends call: it owns the whole pipeline of MODEL.md
+ * (solver -> trace of the analysis window -> metrics and spectra) and fills a
+ * bs_result that the caller frees with bs_result_done().
+ */
+#ifndef BS_RUN_H
+#define BS_RUN_H
+
+#include <stdatomic.h>
+#include "bearingsim/geometry.h"
+#include "bearingsim/solver.h"
+#include "bearingsim/spectrum.h"
+#include "bearingsim/metrics.h"
+
+/* The readouts of one run, SI units. */
+typedef struct bs_metrics {
+	bs_signal_stats x, y;     /* displacement, m */
+	bs_signal_stats ax, ay;   /* acceleration, m/s^2 */
+	double line_frequency;    /* frequency of the bin nearest the VCF/ORDF, Hz */
+	double disp_line;         /* y spectrum at line_frequency, m */
+	double env_line;          /* envelope spectrum of ay at line_frequency, m/s^2 */
+	double env_peak;          /* largest envelope line in (0, 1000 Hz], m/s^2 */
+	double env_peak_frequency;/* where it is, Hz */
+} bs_metrics;
+
+typedef struct bs_result {
+	bs_scenario scenario;     /* copy of what was run */
+	bs_derived derived;
+	bs_solver_stats stats;
+	bs_trace trace;           /* analysis window, owned */
+	bs_spectrum disp;         /* amplitude spectrum of y, m, owned */
+	bs_spectrum env;          /* envelope spectrum of ay, m/s^2, owned */
+	bs_metrics metrics;
+	double cpu_seconds;       /* thread CPU time spent in bs_run */
+} bs_result;
+
+typedef struct bs_run_hooks {
+	/* Called now and then with the fraction done (0..1); may be NULL. */
+	void (*progress)(void *user, double fraction);
+	void *user;
+	/* When non-NULL and non-zero, the run stops with BS_ERR_CANCELLED. */
+	const atomic_int *cancel;
+} bs_run_hooks;
+
+/*
+ * Validate sc, simulate and analyse it.  hooks may be NULL.
+ * On success out owns its buffers (bs_result_done); on error out is empty and
+ * err says why (validation errors name the key and range).
+ */
+int bs_run(const bs_scenario *sc, const bs_run_hooks *hooks, bs_result *out,
+	   bs_error *err);
+
+/*
+ * Analyse a trace that is already filled: metrics and both spectra.
+ * ws may be NULL (a workspace is made and freed) or one of the trace length.
+ */
+int bs_analyse(const bs_scenario *sc, const bs_derived *d, const bs_trace *tr,
+	       bs_fft_ws *ws, bs_spectrum *disp, bs_spectrum *env,
+	       bs_metrics *m, bs_error *err);
+
+/* Free everything out owns; out becomes empty.  Safe on a zeroed result. */
+void bs_result_done(bs_result *out);
+
+#endif /* BS_RUN_H */

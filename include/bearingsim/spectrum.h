@@ -1,0 +1,86 @@
+/*
+ * spectrum.h - amplitude and envelope spectra with FFTW3.
+ *
+ * A bs_fft_ws holds the FFTW plans and buffers for one signal length; make it
+ * once and reuse it for every signal of that length (plans are never made in
+ * a loop).  Plan creation is serialised internally, so workspaces can be made
+ * from several threads; one workspace is used by one thread at a time.
+ *
+ * Spectra have n/2 + 1 bins at frequencies k * fs / n (k = 0 .. n/2).
+ * Single-sided amplitude scaling: bin k holds 2|X_k|/n for 0 < k < n/2 and
+ * |X_k|/n at DC and Nyquist, so a sine of amplitude A exactly on a bin reads A.
+ * No window is applied (rectangular window: the paper's choice), so a sine
+ * between bins reads low by up to 36 % (scalloping) and leaks into neighbours.
+ */
+#ifndef BS_SPECTRUM_H
+#define BS_SPECTRUM_H
+
+#include <stddef.h>
+#include "bearingsim/status.h"
+
+typedef struct bs_spectrum {
+	size_t n;      /* number of bins, signal length / 2 + 1 */
+	double df;     /* bin spacing, Hz (fs / signal length) */
+	double *amp;   /* amplitude per bin, signal units */
+} bs_spectrum;
+
+/* Allocate bins (zeroed).  BS_OK or BS_ERR_NOMEM.  Free with bs_spectrum_done. */
+int bs_spectrum_init(bs_spectrum *sp, size_t bins, double df);
+
+/* Release; sp becomes empty.  Safe on an empty or zeroed spectrum. */
+void bs_spectrum_done(bs_spectrum *sp);
+
+/*
+ * Amplitude of the bin nearest frequency f (Hz); *bin_freq (if non-NULL) gets
+ * that bin's frequency.  NAN when f is outside the spectrum.
+ */
+double bs_spectrum_line(const bs_spectrum *sp, double f, double *bin_freq);
+
+typedef struct bs_fft_ws bs_fft_ws;
+
+/* Plans and buffers for signals of length n >= 16.  NULL with err set on failure. */
+bs_fft_ws *bs_fft_ws_new(size_t n, bs_error *err);
+
+/* Free the workspace and its plans.  NULL is allowed. */
+void bs_fft_ws_free(bs_fft_ws *ws);
+
+/* Signal length the workspace was made for. */
+size_t bs_fft_ws_length(const bs_fft_ws *ws);
+
+/*
+ * Amplitude spectrum of x[0..n-1] (n = workspace length) sampled at fs (Hz).
+ * scaling: bs_spectrum_scaling (single-sided 2|X|/n, or the paper's |X|/n).
+ * out is (re)initialised to n/2+1 bins.  Returns BS_OK or BS_ERR_NOMEM.
+ */
+int bs_amplitude_spectrum(bs_fft_ws *ws, const double *x, double fs, int scaling,
+			  bs_spectrum *out);
+
+typedef struct bs_envelope_opts {
+	int method;        /* bs_envelope_method */
+	double band_low;   /* Hz; 0 = fs/4 */
+	double band_high;  /* Hz; 0 = 3 fs/8 */
+	int fir_order;     /* demod low-pass order; 0 = 50 (MATLAB default) */
+} bs_envelope_opts;
+
+/*
+ * Envelope spectrum of x (length n, sampled at fs) as MODEL.md describes:
+ * demod  - remove mean; mix down by the band centre; Hamming-window FIR
+ *          low-pass of the half bandwidth, centred; envelope = 2|z|;
+ * hilbert - |x - mean + i H(x - mean)| of the whole band;
+ * hilbert-band - the same after an ideal (FFT-mask) band-pass.
+ * Then the envelope's mean is removed and its single-sided amplitude
+ * spectrum taken.  envelope (optional, n values) receives the envelope.
+ * Returns BS_OK, BS_ERR_RANGE for a band outside (0, fs/2), BS_ERR_NOMEM.
+ */
+int bs_envelope_spectrum(bs_fft_ws *ws, const double *x, double fs,
+			 const bs_envelope_opts *opts, bs_spectrum *out,
+			 double *envelope, bs_error *err);
+
+/*
+ * Window-method FIR low-pass (Hamming), like MATLAB fir1(order, wn):
+ * order+1 taps into h, cut-off wn as a fraction of Nyquist (0 < wn < 1),
+ * scaled to unit gain at DC.
+ */
+void bs_fir_lowpass(int order, double wn, double *h);
+
+#endif /* BS_SPECTRUM_H */

@@ -1,0 +1,37 @@
+/*
+ * trace.h - the sampled analysis window of one run.
+ *
+ * Samples are uniform: t_k = t0 + k / fs for k = 0 .. n-1.  Accelerations
+ * come from the equations of motion (eq. 7) at the sampled state, never from
+ * differentiating samples.
+ */
+#ifndef BS_TRACE_H
+#define BS_TRACE_H
+
+#include <stddef.h>
+
+typedef struct bs_trace {
+	size_t n;        /* number of samples */
+	double t0;       /* time of sample 0, s */
+	double fs;       /* sample rate, Hz */
+	double *x, *y;   /* displacement, m */
+	double *vx, *vy; /* velocity, m/s */
+	double *ax, *ay; /* acceleration, m/s^2 */
+} bs_trace;
+
+/*
+ * Allocate room for n samples (all six channels in one block).
+ * Returns BS_OK or BS_ERR_NOMEM (tr is then empty).  Free with bs_trace_done.
+ */
+int bs_trace_init(bs_trace *tr, size_t n, double t0, double fs);
+
+/* Release the channels; tr becomes empty.  Safe on an empty or zeroed trace. */
+void bs_trace_done(bs_trace *tr);
+
+/* Time of sample k, s. */
+static inline double bs_trace_time(const bs_trace *tr, size_t k)
+{
+	return tr->t0 + (double)k / tr->fs;
+}
+
+#endif /* BS_TRACE_H */

@@ -1,0 +1,265 @@
+/*
+ * params.c - the parameter table (see params.h) and the generic accessors
+ * that every front-end uses to read, set and describe parameters.
+ */
+#include "bearingsim/params.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const shape_names[] = { "none", "rectangular", "halfsine", NULL };
+static const char *const span_names[] = { "paper", "geometric", NULL };
+static const char *const stiffness_names[] = { "hamrock-brewe", "harris", NULL };
+static const char *const method_names[] = { "rk4", "rk4-aligned", "dp54", NULL };
+static const char *const scaling_names[] = { "single-sided", "paper", NULL };
+static const char *const envelope_names[] = { "demod", "hilbert", "hilbert-band", NULL };
+
+#define OFF(field) offsetof(bs_scenario, field)
+#define D(k, u, f, sc, def, lo, hi, st, fl, h) \
+	{ k, u, BS_PARAM_DOUBLE, OFF(f), sc, def, lo, hi, st, NULL, fl, h }
+#define I(k, f, def, lo, hi, h) \
+	{ k, "", BS_PARAM_INT, OFF(f), 1, def, lo, hi, 1, NULL, 0, h }
+#define C(k, f, names, def, h) \
+	{ k, "", BS_PARAM_CHOICE, OFF(f), 1, def, 0, \
+	  (double)(sizeof names / sizeof names[0] - 2), 1, names, 0, h }
+
+/*
+ * Defaults are the paper's SKF 6305 case (MODEL.md, "Inputs"), with the
+ * half-sine 0.5 mm defect and the paper's solver (README, "Which solver").
+ */
+static const bs_param table[] = {
+	I("bearing.balls", bearing.balls, 7, 3, BS_MAX_BALLS,
+	  "Number of balls Z"),
+	D("bearing.ball_diameter_mm", "mm", bearing.ball_diameter, 1e-3,
+	  11.5, 0.5, 200, 0.1, 0, "Ball diameter Db"),
+	D("bearing.pitch_diameter_mm", "mm", bearing.pitch_diameter, 1e-3,
+	  43.5, 2, 2000, 0.5, 0, "Pitch diameter Dc"),
+	D("bearing.outer_race_diameter_mm", "mm", bearing.outer_race_diameter, 1e-3,
+	  55, 2, 2000, 0.5, 0, "Outer raceway diameter Do at the contact (Dc + Db)"),
+	D("bearing.inner_race_diameter_mm", "mm", bearing.inner_race_diameter, 1e-3,
+	  32, 1, 2000, 0.5, 0, "Inner raceway diameter Di at the contact (Dc - Db)"),
+	D("bearing.groove_curvature", "", bearing.groove_curvature, 1,
+	  0.53, 0.501, 0.7, 0.005, 0, "Groove curvature ratio f = groove radius / Db (both races)"),
+	D("bearing.youngs_modulus_gpa", "GPa", bearing.youngs_modulus, 1e9,
+	  206, 1, 1000, 1, 0, "Young's modulus E of balls and races"),
+	D("bearing.poisson_ratio", "", bearing.poisson_ratio, 1,
+	  0.3, 0, 0.49, 0.01, 0, "Poisson's ratio of balls and races"),
+	D("bearing.clearance_um", "um", bearing.clearance, 1e-6,
+	  12.5, -50, 500, 0.5, 0, "Radial clearance gamma (negative: preload)"),
+	D("bearing.stiffness", "N/m^1.5", bearing.stiffness, 1,
+	  0, 1e6, 1e13, 1.1, BS_PARAM_ZERO_AUTO | BS_PARAM_LOG_STEP,
+	  "Load-deflection constant K; 0 = compute from geometry (eq. 9)"),
+	C("bearing.stiffness_model", bearing.stiffness_model, stiffness_names, 0,
+	  "Hertz solution for K: Hamrock-Brewe curve fits (paper) or Harris's exact elliptic integrals"),
+	D("bearing.damping_ns_per_m", "N s/m", bearing.damping, 1,
+	  200, 0, 1e6, 10, 0, "Equivalent viscous damping C"),
+	D("load.mass_kg", "kg", load.mass, 1,
+	  3, 0.01, 1e4, 0.1, 0, "Lumped mass M of inner race and shaft"),
+	D("load.radial_n", "N", load.radial, 1,
+	  100, 0, 1e6, 10, 0, "Radial load W, acting in -Y"),
+	D("speed.shaft_rpm", "r/min", speed.shaft_rpm, 1,
+	  2400, 1, 1e5, 100, 0, "Shaft speed Ns"),
+	C("defect.shape", defect.shape, shape_names, 2,
+	  "Outer-race defect function (eq. 4): none, rectangular or half-sine"),
+	D("defect.length_mm", "mm", defect.length, 1e-3,
+	  0.5, 0.001, 50, 0.05, 0, "Defect length Ld along the race (must be below Db)"),
+	D("defect.depth_mm", "mm", defect.depth, 1e-3,
+	  0.1, 0.0001, 10, 0.01, 0, "Defect depth Dd (the ball bottoms out when eq. 2 exceeds it)"),
+	D("defect.angle_deg", "deg", defect.angle, M_PI / 180,
+	  270, 0, 360, 5, 0, "Defect centre angle alpha from +X, counter-clockwise (270 = bottom)"),
+	C("defect.span", defect.span, span_names, 0,
+	  "Angular span rule (eq. 3): paper 2 asin(Ld/Ro) or geometric 2 asin(Ld/2Ro)"),
+	C("solver.method", solver.method, method_names, 0,
+	  "Integrator: rk4 (paper, fixed step), rk4-aligned (steps land on defect edges), dp54 (adaptive)"),
+	D("solver.step_s", "s", solver.step, 1,
+	  1e-5, 1e-8, 1e-3, 2, BS_PARAM_LOG_STEP, "Fixed step (rk4, rk4-aligned); largest step (dp54)"),
+	D("solver.duration_s", "s", solver.duration, 1,
+	  0.7, 0.001, 100, 0.1, 0, "Simulated span from t = 0"),
+	D("solver.rtol", "", solver.rtol, 1,
+	  1e-10, 1e-14, 1e-2, 10, BS_PARAM_LOG_STEP, "Relative tolerance (dp54)"),
+	D("solver.atol_m", "m", solver.atol, 1,
+	  1e-16, 1e-22, 1e-6, 10, BS_PARAM_LOG_STEP, "Absolute tolerance on displacement (dp54)"),
+	D("analysis.window_start_s", "s", analysis.window_start, 1,
+	  0.35, 0, 100, 0.05, 0, "Start of the analysis window, which ends at solver.duration_s"),
+	D("analysis.sample_rate_hz", "Hz", analysis.sample_rate, 1,
+	  0, 100, 1e8, 2, BS_PARAM_ZERO_AUTO | BS_PARAM_LOG_STEP,
+	  "Sample rate of the trace; 0 = 1/solver.step_s"),
+	C("analysis.envelope", analysis.envelope, envelope_names, 0,
+	  "Envelope method: demod (MATLAB envspectrum, paper), hilbert (broadband), hilbert-band"),
+	D("analysis.envelope_band_low_hz", "Hz", analysis.envelope_band_low, 1,
+	  0, 1, 1e7, 500, BS_PARAM_ZERO_AUTO, "Envelope band lower edge; 0 = fs/4"),
+	D("analysis.envelope_band_high_hz", "Hz", analysis.envelope_band_high, 1,
+	  0, 1, 1e7, 500, BS_PARAM_ZERO_AUTO, "Envelope band upper edge; 0 = 3 fs/8"),
+	C("analysis.spectrum_scaling", analysis.scaling, scaling_names, 0,
+	  "Displacement spectrum: single-sided 2|X|/N, or the paper's |X|/N"),
+	D("initial.x_um", "um", initial.x, 1e-6,
+	  1, -1000, 1000, 0.5, 0, "Initial displacement x0"),
+	D("initial.y_um", "um", initial.y, 1e-6,
+	  1, -1000, 1000, 0.5, 0, "Initial displacement y0"),
+	D("initial.vx_mm_per_s", "mm/s", initial.vx, 1e-3,
+	  0, -1e4, 1e4, 1, 0, "Initial velocity of x"),
+	D("initial.vy_mm_per_s", "mm/s", initial.vy, 1e-3,
+	  0, -1e4, 1e4, 1, 0, "Initial velocity of y"),
+	D("plot.max_frequency_hz", "Hz", plot.max_frequency, 1,
+	  1000, 10, 1e7, 100, 0, "Upper end of spectrum plots"),
+	D("plot.waveform_start_s", "s", plot.waveform_start, 1,
+	  0.5, 0, 100, 0.05, 0, "Start of the time-waveform plots (clipped to the window)"),
+	D("plot.waveform_end_s", "s", plot.waveform_end, 1,
+	  0.7, 0, 100, 0.05, 0, "End of the time-waveform plots (clipped to the window)"),
+	I("plot.harmonics", plot.harmonics, 5, 1, 20,
+	  "Fault-frequency markers drawn: the fundamental and its harmonics"),
+};
+
+#undef D
+#undef I
+#undef C
+#undef OFF
+
+const bs_param *bs_params(size_t *count)
+{
+	if (count)
+		*count = sizeof table / sizeof table[0];
+	return table;
+}
+
+const bs_param *bs_param_find(const char *key)
+{
+	if (!key)
+		return NULL;
+	for (size_t i = 0; i < sizeof table / sizeof table[0]; i++)
+		if (strcmp(table[i].key, key) == 0)
+			return &table[i];
+	return NULL;
+}
+
+static double *dfield(bs_scenario *sc, const bs_param *p)
+{
+	return (double *)((char *)sc + p->offset);
+}
+
+static int *ifield(bs_scenario *sc, const bs_param *p)
+{
+	return (int *)((char *)sc + p->offset);
+}
+
+double bs_param_get(const bs_scenario *sc, const bs_param *p)
+{
+	bs_scenario *s = (bs_scenario *)sc; /* read only */
+	if (p->type == BS_PARAM_DOUBLE)
+		return *dfield(s, p) / p->scale;
+	return (double)*ifield(s, p);
+}
+
+int bs_param_choice_index(const bs_param *p, const char *name)
+{
+	if (p->type != BS_PARAM_CHOICE || !name)
+		return -1;
+	for (int i = 0; p->choices[i]; i++)
+		if (strcmp(p->choices[i], name) == 0)
+			return i;
+	return -1;
+}
+
+int bs_param_format_range(const bs_param *p, char *buf, size_t size)
+{
+	if (p->type == BS_PARAM_CHOICE) {
+		size_t used = 0;
+		int total = 0;
+		for (int i = 0; p->choices[i]; i++) {
+			int k = snprintf(buf + used, size > used ? size - used : 0, "%s%s",
+					 i ? "|" : "", p->choices[i]);
+			total += k;
+			used = (size_t)total < size ? (size_t)total : size;
+		}
+		return total;
+	}
+	const char *unit = p->unit[0] ? " " : "";
+	if (p->flags & BS_PARAM_ZERO_AUTO)
+		return snprintf(buf, size, "0 (auto) or %g to %g%s%s", p->min, p->max,
+				unit, p->unit);
+	return snprintf(buf, size, "%g to %g%s%s", p->min, p->max, unit, p->unit);
+}
+
+int bs_param_format(const bs_scenario *sc, const bs_param *p, char *buf, size_t size)
+{
+	double v = bs_param_get(sc, p);
+	if (p->type == BS_PARAM_CHOICE) {
+		int i = (int)v;
+		return snprintf(buf, size, "%s", i >= 0 && i <= (int)p->max ? p->choices[i] : "?");
+	}
+	if (p->type == BS_PARAM_INT)
+		return snprintf(buf, size, "%d", (int)v);
+	/* %.10g keeps user-typed values exact (1e-5, 0.53) but hides scale round-off. */
+	return snprintf(buf, size, "%.10g", v);
+}
+
+static int range_error(const bs_param *p, double value, bs_error *err)
+{
+	char range[128];
+	bs_param_format_range(p, range, sizeof range);
+	return bs_error_set(err, BS_ERR_RANGE, p->key, "%s = %g is out of range (allowed: %s)",
+			    p->key, value, range);
+}
+
+int bs_param_set(bs_scenario *sc, const bs_param *p, double value, bs_error *err)
+{
+	if (!isfinite(value))
+		return bs_error_set(err, BS_ERR_RANGE, p->key, "%s must be a finite number", p->key);
+	if (p->type != BS_PARAM_DOUBLE && value != floor(value))
+		return bs_error_set(err, BS_ERR_TYPE, p->key, "%s takes a whole number, not %g",
+				    p->key, value);
+	int auto_zero = (p->flags & BS_PARAM_ZERO_AUTO) && value == 0;
+	if (!auto_zero && (value < p->min || value > p->max))
+		return range_error(p, value, err);
+	if (p->type == BS_PARAM_DOUBLE)
+		*dfield(sc, p) = value * p->scale;
+	else
+		*ifield(sc, p) = (int)value;
+	return BS_OK;
+}
+
+int bs_param_set_text(bs_scenario *sc, const bs_param *p, const char *text, bs_error *err)
+{
+	if (p->type == BS_PARAM_CHOICE) {
+		int i = bs_param_choice_index(p, text);
+		if (i < 0) {
+			char range[128];
+			bs_param_format_range(p, range, sizeof range);
+			return bs_error_set(err, BS_ERR_RANGE, p->key,
+					    "%s = \"%s\" is not one of %s", p->key, text, range);
+		}
+		return bs_param_set(sc, p, i, err);
+	}
+	char *end;
+	errno = 0;
+	double v = strtod(text, &end);
+	while (end != text && (*end == ' ' || *end == '\t'))
+		end++;
+	if (end == text || *end != '\0' || errno == ERANGE)
+		return bs_error_set(err, BS_ERR_PARSE, p->key, "%s = \"%s\" is not a number%s%s",
+				    p->key, text, p->unit[0] ? " in " : "", p->unit);
+	return bs_param_set(sc, p, v, err);
+}
+
+int bs_param_assign(bs_scenario *sc, const char *assignment, bs_error *err)
+{
+	const char *eq = strchr(assignment, '=');
+	if (!eq || eq == assignment)
+		return bs_error_set(err, BS_ERR_PARSE, "",
+				    "\"%s\" is not of the form key=value", assignment);
+	char key[96];
+	size_t len = (size_t)(eq - assignment);
+	if (len >= sizeof key)
+		len = sizeof key - 1;
+	memcpy(key, assignment, len);
+	key[len] = '\0';
+	const bs_param *p = bs_param_find(key);
+	if (!p)
+		return bs_error_set(err, BS_ERR_UNKNOWN_KEY, key,
+				    "unknown parameter \"%s\" (bearingsim params lists them)", key);
+	return bs_param_set_text(sc, p, eq + 1, err);
+}

@@ -1,0 +1,112 @@
+/*
+ * run.c - the whole pipeline of one run: validate, derive, integrate in
+ * chunks (progress, cancel), then metrics and spectra of the window.
+ */
+#include "bearingsim/run.h"
+
+#include <math.h>
+#include <string.h>
+#include <time.h>
+
+/* Simulated time per advance call: small enough for a live progress bar
+ * and a prompt cancel, large enough that the call overhead is nil. */
+#define BS_RUN_CHUNKS 100
+
+static double thread_cpu_seconds(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int bs_analyse(const bs_scenario *sc, const bs_derived *d, const bs_trace *tr,
+	       bs_fft_ws *ws, bs_spectrum *disp, bs_spectrum *env, bs_metrics *m,
+	       bs_error *err)
+{
+	int rc = BS_OK;
+	bs_fft_ws *own = NULL;
+	if (!ws) {
+		own = ws = bs_fft_ws_new(tr->n, err);
+		if (!ws)
+			return err ? (int)err->status : BS_ERR_FFT;
+	}
+	memset(m, 0, sizeof *m);
+	bs_signal_stats_compute(tr->x, tr->n, &m->x);
+	bs_signal_stats_compute(tr->y, tr->n, &m->y);
+	bs_signal_stats_compute(tr->ax, tr->n, &m->ax);
+	bs_signal_stats_compute(tr->ay, tr->n, &m->ay);
+
+	if ((rc = bs_amplitude_spectrum(ws, tr->y, tr->fs, sc->analysis.scaling, disp)))
+		goto out;
+	bs_envelope_opts eo = {
+		.method = sc->analysis.envelope,
+		.band_low = sc->analysis.envelope_band_low,
+		.band_high = sc->analysis.envelope_band_high,
+	};
+	if ((rc = bs_envelope_spectrum(ws, tr->ay, tr->fs, &eo, env, NULL, err)))
+		goto out;
+
+	m->disp_line = bs_spectrum_line(disp, d->freq.vcf, &m->line_frequency);
+	m->env_line = bs_spectrum_line(env, d->freq.vcf, NULL);
+	for (size_t k = 1; k < env->n && (double)k * env->df <= sc->plot.max_frequency; k++) {
+		if (env->amp[k] > m->env_peak) {
+			m->env_peak = env->amp[k];
+			m->env_peak_frequency = (double)k * env->df;
+		}
+	}
+out:
+	if (rc == BS_ERR_NOMEM)
+		bs_error_set(err, rc, "", "cannot allocate the spectra");
+	bs_fft_ws_free(own);
+	return rc;
+}
+
+void bs_result_done(bs_result *out)
+{
+	if (!out)
+		return;
+	bs_trace_done(&out->trace);
+	bs_spectrum_done(&out->disp);
+	bs_spectrum_done(&out->env);
+	memset(out, 0, sizeof *out);
+}
+
+int bs_run(const bs_scenario *sc, const bs_run_hooks *hooks, bs_result *out, bs_error *err)
+{
+	double cpu0 = thread_cpu_seconds();
+	int rc;
+	memset(out, 0, sizeof *out);
+	bs_error_clear(err);
+	if ((rc = bs_scenario_validate(sc, err)))
+		return rc;
+	out->scenario = *sc;
+	if ((rc = bs_derive(sc, &out->derived, err)))
+		return rc;
+
+	bs_sim *sim = bs_sim_new(sc, &out->derived, err);
+	if (!sim)
+		return err ? (int)err->status : BS_ERR_NOMEM;
+	double chunk = sc->solver.duration / BS_RUN_CHUNKS;
+	while (!bs_sim_done(sim)) {
+		if (hooks && hooks->cancel && atomic_load(hooks->cancel)) {
+			rc = bs_error_set(err, BS_ERR_CANCELLED, "", "the run was cancelled");
+			break;
+		}
+		if ((rc = bs_sim_advance(sim, bs_sim_time(sim) + chunk, err)))
+			break;
+		if (hooks && hooks->progress)
+			hooks->progress(hooks->user, bs_sim_progress(sim));
+	}
+	bs_sim_stats(sim, &out->stats);
+	bs_sim_take_trace(sim, &out->trace);
+	bs_sim_free(sim);
+	if (!rc)
+		rc = bs_analyse(sc, &out->derived, &out->trace, NULL, &out->disp, &out->env,
+				&out->metrics, err);
+	if (rc) {
+		bs_result_done(out);
+		return rc;
+	}
+	out->cpu_seconds = thread_cpu_seconds() - cpu0;
+	return BS_OK;
+}

@@ -1,0 +1,233 @@
+/*
+ * spectrum.c - amplitude and envelope spectra on FFTW3 plans made once per
+ * signal length (see spectrum.h for scaling conventions).  The envelope
+ * follows MATLAB's envspectrum(x, fs, 'Method', 'demod') as MODEL.md states.
+ */
+#include "bearingsim/spectrum.h"
+
+#include <complex.h>
+#include <fftw3.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bearingsim/scenario.h"
+
+/* FFTW's planner is not thread-safe; executing plans is. */
+static pthread_mutex_t planner_lock = PTHREAD_MUTEX_INITIALIZER;
+
+struct bs_fft_ws {
+	size_t n;
+	double *real;          /* n */
+	fftw_complex *half;    /* n/2 + 1 */
+	fftw_complex *full;    /* n, for the analytic signal */
+	double *env;           /* n, envelope scratch */
+	fftw_plan r2c;         /* real -> half */
+	fftw_plan c2c_back;    /* full -> full, inverse */
+};
+
+int bs_spectrum_init(bs_spectrum *sp, size_t bins, double df)
+{
+	sp->amp = calloc(bins ? bins : 1, sizeof *sp->amp);
+	sp->n = sp->amp ? bins : 0;
+	sp->df = df;
+	return sp->amp ? BS_OK : BS_ERR_NOMEM;
+}
+
+void bs_spectrum_done(bs_spectrum *sp)
+{
+	if (!sp)
+		return;
+	free(sp->amp);
+	memset(sp, 0, sizeof *sp);
+}
+
+double bs_spectrum_line(const bs_spectrum *sp, double f, double *bin_freq)
+{
+	double k = round(f / sp->df);
+	if (!(k >= 0 && k < (double)sp->n))
+		return NAN;
+	if (bin_freq)
+		*bin_freq = k * sp->df;
+	return sp->amp[(size_t)k];
+}
+
+void bs_fft_ws_free(bs_fft_ws *ws)
+{
+	if (!ws)
+		return;
+	pthread_mutex_lock(&planner_lock);
+	if (ws->r2c)
+		fftw_destroy_plan(ws->r2c);
+	if (ws->c2c_back)
+		fftw_destroy_plan(ws->c2c_back);
+	pthread_mutex_unlock(&planner_lock);
+	fftw_free(ws->real);
+	fftw_free(ws->half);
+	fftw_free(ws->full);
+	fftw_free(ws->env);
+	free(ws);
+}
+
+bs_fft_ws *bs_fft_ws_new(size_t n, bs_error *err)
+{
+	if (n < 16 || n > (size_t)INT32_MAX) {
+		bs_error_set(err, BS_ERR_RANGE, "", "FFT length %zu outside 16 .. 2^31", n);
+		return NULL;
+	}
+	bs_fft_ws *ws = calloc(1, sizeof *ws);
+	if (!ws)
+		goto nomem;
+	ws->n = n;
+	ws->real = fftw_alloc_real(n);
+	ws->half = fftw_alloc_complex(n / 2 + 1);
+	ws->full = fftw_alloc_complex(n);
+	ws->env = fftw_alloc_real(n);
+	if (!ws->real || !ws->half || !ws->full || !ws->env)
+		goto nomem;
+	/* ESTIMATE: deterministic and instant; MEASURE would time the machine. */
+	pthread_mutex_lock(&planner_lock);
+	ws->r2c = fftw_plan_dft_r2c_1d((int)n, ws->real, ws->half, FFTW_ESTIMATE);
+	ws->c2c_back = fftw_plan_dft_1d((int)n, ws->full, ws->full, FFTW_BACKWARD, FFTW_ESTIMATE);
+	pthread_mutex_unlock(&planner_lock);
+	if (!ws->r2c || !ws->c2c_back) {
+		bs_fft_ws_free(ws);
+		bs_error_set(err, BS_ERR_FFT, "", "FFTW could not plan a transform of length %zu", n);
+		return NULL;
+	}
+	return ws;
+nomem:
+	bs_fft_ws_free(ws);
+	bs_error_set(err, BS_ERR_NOMEM, "", "cannot allocate FFT buffers of length %zu", n);
+	return NULL;
+}
+
+size_t bs_fft_ws_length(const bs_fft_ws *ws) { return ws->n; }
+
+/* Spectrum of ws->real (already filled) into out. */
+static int spectrum_of_real(bs_fft_ws *ws, double fs, int scaling, bs_spectrum *out)
+{
+	size_t n = ws->n, bins = n / 2 + 1;
+	if (out->n != bins) {
+		bs_spectrum_done(out);
+		if (bs_spectrum_init(out, bins, fs / (double)n))
+			return BS_ERR_NOMEM;
+	}
+	out->df = fs / (double)n;
+	fftw_execute(ws->r2c);
+	double inv_n = 1.0 / (double)n;
+	for (size_t k = 0; k < bins; k++) {
+		double a = cabs(ws->half[k]) * inv_n;
+		/* Bins with a mirror image (all but DC and, for even n, Nyquist)
+		 * carry half the power of their component. */
+		int mirrored = k > 0 && 2 * k != n;
+		out->amp[k] = scaling == BS_SCALING_PAPER || !mirrored ? a : 2 * a;
+	}
+	return BS_OK;
+}
+
+int bs_amplitude_spectrum(bs_fft_ws *ws, const double *x, double fs, int scaling,
+			  bs_spectrum *out)
+{
+	memcpy(ws->real, x, ws->n * sizeof *x);
+	return spectrum_of_real(ws, fs, scaling, out);
+}
+
+void bs_fir_lowpass(int order, double wn, double *h)
+{
+	double sum = 0;
+	for (int k = 0; k <= order; k++) {
+		double m = k - order / 2.0;
+		double ideal = m == 0 ? wn : sin(M_PI * wn * m) / (M_PI * m);
+		double hamming = order > 0 ? 0.54 - 0.46 * cos(2 * M_PI * k / order) : 1;
+		h[k] = ideal * hamming;
+		sum += h[k];
+	}
+	for (int k = 0; k <= order; k++)
+		h[k] /= sum;
+}
+
+static double mean_of(const double *x, size_t n)
+{
+	double s = 0;
+	for (size_t i = 0; i < n; i++)
+		s += x[i];
+	return s / (double)n;
+}
+
+/* Complex demodulation: mix the band down to DC and low-pass it. */
+static void envelope_demod(bs_fft_ws *ws, const double *x, double fs, double lo,
+			   double hi, int order, double *env)
+{
+	size_t n = ws->n;
+	double mean = mean_of(x, n), f0 = (lo + hi) / 2, cycles = f0 / fs;
+	fftw_complex *z = ws->full;
+	for (size_t k = 0; k < n; k++) {
+		/* fmod keeps the phase exact for long signals. */
+		double ph = -2 * M_PI * fmod(cycles * (double)k, 1.0);
+		z[k] = (x[k] - mean) * (cos(ph) + I * sin(ph));
+	}
+	double h[order + 1];
+	bs_fir_lowpass(order, (hi - lo) / 2 / (fs / 2), h);
+	/* 'same' convolution: output k is centred on input k. */
+	long half = order / 2;
+	for (long k = 0; k < (long)n; k++) {
+		double complex acc = 0;
+		long j0 = k + half - (long)n + 1 > 0 ? k + half - (long)n + 1 : 0;
+		long j1 = k + half < order ? k + half : order;
+		for (long j = j0; j <= j1; j++)
+			acc += h[j] * z[k + half - j];
+		env[k] = 2 * cabs(acc);
+	}
+}
+
+/* |analytic signal|, optionally after an ideal band-pass [lo, hi]. */
+static void envelope_hilbert(bs_fft_ws *ws, const double *x, double fs, int band,
+			     double lo, double hi, double *env)
+{
+	size_t n = ws->n, bins = n / 2 + 1;
+	double mean = mean_of(x, n);
+	for (size_t k = 0; k < n; k++)
+		ws->real[k] = x[k] - mean;
+	fftw_execute(ws->r2c);
+	double df = fs / (double)n;
+	for (size_t k = 0; k < n; k++) {
+		double complex v = 0;
+		if (k < bins) {
+			int mirrored = k > 0 && 2 * k != n;
+			v = ws->half[k] * (mirrored ? 2.0 : 1.0);
+			double f = (double)k * df;
+			if (band && (f < lo || f > hi))
+				v = 0;
+		}
+		ws->full[k] = v;
+	}
+	fftw_execute(ws->c2c_back);
+	for (size_t k = 0; k < n; k++)
+		env[k] = cabs(ws->full[k]) / (double)n;
+}
+
+int bs_envelope_spectrum(bs_fft_ws *ws, const double *x, double fs,
+			 const bs_envelope_opts *opts, bs_spectrum *out,
+			 double *envelope, bs_error *err)
+{
+	size_t n = ws->n;
+	double lo = opts->band_low > 0 ? opts->band_low : fs / 4;
+	double hi = opts->band_high > 0 ? opts->band_high : 3 * fs / 8;
+	int order = opts->fir_order > 0 ? opts->fir_order : 50;
+	if (opts->method != BS_ENVELOPE_HILBERT && !(lo > 0 && lo < hi && hi < fs / 2))
+		return bs_error_set(err, BS_ERR_RANGE, "analysis.envelope_band_high_hz",
+				    "envelope band %g to %g Hz must lie inside (0, fs/2 = %g Hz)",
+				    lo, hi, fs / 2);
+	double *env = envelope ? envelope : ws->env;
+	if (opts->method == BS_ENVELOPE_DEMOD)
+		envelope_demod(ws, x, fs, lo, hi, order, env);
+	else
+		envelope_hilbert(ws, x, fs, opts->method == BS_ENVELOPE_HILBERT_BAND, lo, hi, env);
+	double mean = mean_of(env, n);
+	for (size_t k = 0; k < n; k++)
+		ws->real[k] = env[k] - mean;
+	return spectrum_of_real(ws, fs, BS_SCALING_SINGLE_SIDED, out);
+}

@@ -1,0 +1,33 @@
+/* trace.c - storage of the analysis window. */
+#include "bearingsim/trace.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "bearingsim/status.h"
+
+int bs_trace_init(bs_trace *tr, size_t n, double t0, double fs)
+{
+	memset(tr, 0, sizeof *tr);
+	double *block = calloc(n ? 6 * n : 1, sizeof *block);
+	if (!block)
+		return BS_ERR_NOMEM;
+	tr->n = n;
+	tr->t0 = t0;
+	tr->fs = fs;
+	tr->x = block;
+	tr->y = block + n;
+	tr->vx = block + 2 * n;
+	tr->vy = block + 3 * n;
+	tr->ax = block + 4 * n;
+	tr->ay = block + 5 * n;
+	return BS_OK;
+}
+
+void bs_trace_done(bs_trace *tr)
+{
+	if (!tr)
+		return;
+	free(tr->x); /* the block starts at x */
+	memset(tr, 0, sizeof *tr);
+}
