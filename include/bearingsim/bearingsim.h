@@ -12,6 +12,7 @@
 #include "bearingsim/metrics.h"
 #include "bearingsim/spectrum.h"
 #include "bearingsim/run.h"
+#include "bearingsim/metric_table.h"
 
 #define BS_VERSION "0.1.0"
 
