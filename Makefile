@@ -14,6 +14,7 @@ DATADIR ?= $(PREFIX)/share/bearingsim
 MANDIR  ?= $(PREFIX)/share/man
 DESTDIR ?=
 
+.DEFAULT_GOAL := all
 CC      ?= cc
 B       := build
 PKGS    := fftw3 cairo libconfig ncursesw formw panelw

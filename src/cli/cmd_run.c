@@ -1,0 +1,156 @@
+/*
+ * cmd_run.c - `bearingsim run`: simulate one scenario and report it as a
+ * table (default) or JSON, optionally writing the trace as CSV.
+ */
+#include "cli/commands.h"
+
+#include <locale.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "bearingsim/bearingsim.h"
+#include "cli/progress.h"
+#include "cli/report.h"
+#include "cli/scenario_args.h"
+#include "cli/signals.h"
+#include "cli/trace_csv.h"
+#include "config/reference_file.h"
+#include "io/display_units.h"
+#include "io/json.h"
+
+typedef struct run_opts {
+	bs_cli_scenario scenario;
+	int json;
+	int quiet;
+	const char *csv;
+} run_opts;
+
+static void usage(FILE *fp)
+{
+	fputs("usage: bearingsim run [FILE] [--preset NAME] [--set KEY=VALUE]... [options]\n"
+	      "Simulate the scenario (the built-in paper case when no FILE is given) and\n"
+	      "print its readouts.\n\n", fp);
+	bs_cli_scenario_usage();
+	fputs("  --json               one JSON object on stdout, SI units\n"
+	      "  --csv FILE           write the analysis window (t, x, y, vx, vy, ax, ay)\n"
+	      "  --quiet              no progress bar\n"
+	      "  -h, --help           this text\n", fp);
+}
+
+static int parse(run_opts *o, int argc, char **argv)
+{
+	for (int i = 1; i < argc;) {
+		const char *a = argv[i];
+		int r = bs_cli_scenario_option(&o->scenario, argc, argv, &i);
+		if (r < 0)
+			return BS_EXIT_USAGE;
+		if (r > 0)
+			continue;
+		if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
+			usage(stdout);
+			return -1;
+		} else if (strcmp(a, "--json") == 0) {
+			o->json = 1;
+		} else if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0) {
+			o->quiet = 1;
+		} else if (strcmp(a, "--csv") == 0 && i + 1 < argc) {
+			o->csv = argv[++i];
+		} else if (strncmp(a, "--csv=", 6) == 0) {
+			o->csv = a + 6;
+		} else if (!bs_cli_scenario_file(&o->scenario, argv, i)) {
+			fprintf(stderr, "bearingsim run: unknown or incomplete option \"%s\"\n", a);
+			usage(stderr);
+			return BS_EXIT_USAGE;
+		}
+		i++;
+	}
+	return 0;
+}
+
+static void print_json(const bs_result *r)
+{
+	bs_json j;
+	bs_json_init(&j, stdout, 1);
+	bs_json_object_begin(&j, NULL);
+	bs_json_string(&j, "version", BS_VERSION);
+	bs_json_scenario(&j, &r->scenario);
+	bs_json_derived(&j, &r->scenario, &r->derived);
+	bs_json_result_body(&j, r);
+	bs_json_object_end(&j);
+	bs_json_finish(&j);
+}
+
+static void print_table(const bs_result *r, const bs_reference *ref)
+{
+	int utf8 = bs_locale_is_utf8();
+	bs_report_scenario(stdout, &r->scenario, utf8);
+	bs_report_derived(stdout, &r->scenario, &r->derived, utf8);
+	bs_report_metrics(stdout, r, ref, utf8);
+	if (bs_result_warning_count(r))
+		fputc('\n', stdout);
+	bs_report_warnings(stdout, r);
+}
+
+int bs_exit_status(int status)
+{
+	switch (status) {
+	case BS_OK:
+		return BS_EXIT_OK;
+	case BS_ERR_UNKNOWN_KEY:
+	case BS_ERR_TYPE:
+	case BS_ERR_RANGE:
+	case BS_ERR_PARSE:
+	case BS_ERR_INVALID:
+	case BS_ERR_IO:
+	case BS_ERR_MISMATCH:
+		return BS_EXIT_USAGE;
+	case BS_ERR_CANCELLED:
+		return BS_EXIT_INTERRUPTED;
+	default:
+		return BS_EXIT_FAIL;
+	}
+}
+
+int bs_cmd_run(int argc, char **argv)
+{
+	run_opts o = { 0 };
+	int rc = parse(&o, argc, argv);
+	if (rc)
+		return rc < 0 ? BS_EXIT_OK : rc;
+	setlocale(LC_CTYPE, "");
+
+	bs_scenario sc;
+	if ((rc = bs_cli_scenario_build(&o.scenario, &sc)))
+		return rc;
+	bs_reference ref = { 0 };
+	bs_error err;
+	if (o.scenario.file && bs_reference_load(o.scenario.file, &ref, &err)) {
+		fprintf(stderr, "bearingsim: %s\n", err.msg);
+		return BS_EXIT_USAGE;
+	}
+
+	bs_signals_install();
+	bs_progress bar;
+	bs_progress_init(&bar, "simulating", o.quiet || o.json);
+	bs_run_hooks hooks = { bs_progress_hook, &bar, &bs_interrupted };
+	bs_result r;
+	rc = bs_run(&sc, &hooks, &r, &err);
+	bs_progress_done(&bar);
+	if (rc) {
+		fprintf(stderr, "bearingsim: %s\n", err.msg[0] ? err.msg : bs_strerror(rc));
+		return bs_exit_status(rc);
+	}
+
+	if (o.csv && (rc = bs_trace_write_csv(&r.trace, o.csv, &err))) {
+		fprintf(stderr, "bearingsim: --csv %s\n", err.msg);
+		bs_result_done(&r);
+		return bs_exit_status(rc);
+	}
+	if (o.json)
+		print_json(&r);
+	else
+		print_table(&r, &ref);
+	bs_result_done(&r);
+	return fflush(stdout) == 0 ? BS_EXIT_OK : BS_EXIT_FAIL;
+}

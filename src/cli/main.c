@@ -1,0 +1,57 @@
+/* main.c - bearingsim: dispatch to the subcommands. */
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "bearingsim/bearingsim.h"
+#include "cli/commands.h"
+
+typedef struct command {
+	const char *name;
+	int (*fn)(int argc, char **argv);
+	const char *summary;
+} command;
+
+static const command commands[] = {
+	{ "run", bs_cmd_run, "simulate a scenario and print its readouts" },
+	{ "info", bs_cmd_info, "derived quantities (stiffness, defect, fault frequencies)" },
+	{ "params", bs_cmd_params, "list every parameter with unit, default and range" },
+	{ "presets", bs_cmd_presets, "list the bearing and scheme presets" },
+};
+
+static void usage(FILE *fp)
+{
+	fprintf(fp, "usage: bearingsim COMMAND [ARGS]   (bearingsim COMMAND --help for more)\n\n"
+		    "Simulates a deep-groove ball bearing with an outer-race defect and analyses\n"
+		    "its vibration.\n\ncommands:\n");
+	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+		fprintf(fp, "  %-9s %s\n", commands[i].name, commands[i].summary);
+	fprintf(fp, "\n  --version  print the version\n");
+}
+
+int main(int argc, char **argv)
+{
+	const char *name = argc > 1 ? argv[1] : NULL;
+	if (!name) {
+		for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+			if (strcmp(commands[i].name, "tui") == 0 && isatty(STDIN_FILENO) &&
+			    isatty(STDOUT_FILENO))
+				return commands[i].fn(argc, argv);
+		usage(stdout);
+		return BS_EXIT_OK;
+	}
+	if (strcmp(name, "-h") == 0 || strcmp(name, "--help") == 0 || strcmp(name, "help") == 0) {
+		usage(stdout);
+		return BS_EXIT_OK;
+	}
+	if (strcmp(name, "--version") == 0) {
+		printf("bearingsim %s\n", BS_VERSION);
+		return BS_EXIT_OK;
+	}
+	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+		if (strcmp(commands[i].name, name) == 0)
+			return commands[i].fn(argc - 1, argv + 1);
+	fprintf(stderr, "bearingsim: unknown command \"%s\"\n\n", name);
+	usage(stderr);
+	return BS_EXIT_USAGE;
+}

@@ -1,0 +1,248 @@
+/* report.c - tables and JSON of scenarios, derived quantities and runs. */
+#include "cli/report.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "io/display_units.h"
+
+#define RAD2DEG (180 / M_PI)
+
+void bs_report_scenario(FILE *fp, const bs_scenario *sc, int utf8)
+{
+	const bs_bearing *b = &sc->bearing;
+	const char *deg = bs_display_unit("deg", utf8);
+	fprintf(fp, "Bearing  %d balls, Db %g mm, Dc %g mm, clearance %g %s; load %g N, "
+		"mass %g kg, %g r/min\n", b->balls, b->ball_diameter * 1e3,
+		b->pitch_diameter * 1e3, b->clearance * 1e6, bs_display_unit("um", utf8),
+		sc->load.radial, sc->load.mass, sc->speed.shaft_rpm);
+	if (sc->defect.shape == BS_DEFECT_NONE)
+		fprintf(fp, "Defect   none (normal bearing)\n");
+	else
+		fprintf(fp, "Defect   %s, length %g mm, depth %g mm, at %g%s\n",
+			bs_defect_shape_name(sc->defect.shape), sc->defect.length * 1e3,
+			sc->defect.depth * 1e3, sc->defect.angle * RAD2DEG, deg);
+	double fs = bs_scenario_sample_rate(sc);
+	size_t n = bs_scenario_window_samples(sc);
+	fprintf(fp, "Solver   %s, step %g s", bs_method_name(sc->solver.method), sc->solver.step);
+	if (sc->solver.method == BS_METHOD_DP54)
+		fprintf(fp, " (max), rtol %g", sc->solver.rtol);
+	fprintf(fp, ", span 0 to %g s\n", sc->solver.duration);
+	fprintf(fp, "Window   %g to %g s at %g kHz: %zu samples, %.4g Hz resolution\n",
+		sc->analysis.window_start, sc->solver.duration, fs / 1e3, n, fs / (double)n);
+}
+
+void bs_report_derived(FILE *fp, const bs_scenario *sc, const bs_derived *d, int utf8)
+{
+	const char *um = bs_display_unit("um", utf8);
+	fprintf(fp, "\nDerived\n");
+	fprintf(fp, "  %-28s %.12g N/m^1.5 (%s)\n", "stiffness K", d->stiffness,
+		d->stiffness_overridden ? "given"
+		: sc->bearing.stiffness_model == BS_STIFFNESS_HARRIS ? "Harris, exact"
+								  : "Hamrock-Brewe, eq. 9");
+	fprintf(fp, "  %-28s %.6g / %.6g N/m^1.5\n", "  inner / outer contact",
+		d->stiffness_inner, d->stiffness_outer);
+	fprintf(fp, "  %-28s %.6g (Hamrock-Brewe) / %.6g (Harris)\n", "  series K by model",
+		d->stiffness_hamrock_brewe, d->stiffness_harris);
+	if (sc->defect.shape != BS_DEFECT_NONE) {
+		fprintf(fp, "  %-28s %.5f mm (%.4g %s)%s\n", "defect drop Dmax", d->dmax * 1e3,
+			d->dmax * 1e6, um,
+			d->bottomed_out ? ": the ball reaches the bottom, the depth is used" : "");
+		fprintf(fp, "  %-28s %.4f%s (%s rule; the other gives %.4f%s)\n", "defect span",
+			d->defect_span * RAD2DEG, bs_display_unit("deg", utf8),
+			sc->defect.span == BS_SPAN_GEOMETRIC ? "geometric" : "paper",
+			(sc->defect.span == BS_SPAN_GEOMETRIC ? d->defect_span_paper
+							      : d->defect_span_geometric) * RAD2DEG,
+			bs_display_unit("deg", utf8));
+		fprintf(fp, "  %-28s %.4g ms\n", "time a ball spends in it", d->defect_duration * 1e3);
+	}
+	const bs_fault_freqs *f = &d->freq;
+	fprintf(fp, "  %-28s %.4f Hz\n", "shaft", f->shaft);
+	fprintf(fp, "  %-28s %.4f Hz\n", "FTF (cage)", f->ftf);
+	fprintf(fp, "  %-28s %.4f Hz\n", "BPFO = ORDF = VCF", f->bpfo);
+	fprintf(fp, "  %-28s %.4f Hz\n", "BPFI", f->bpfi);
+	fprintf(fp, "  %-28s %.4f Hz\n", "BSF", f->bsf);
+	fprintf(fp, "  %-28s %.4f Hz\n", "2 x BSF", f->bsf2);
+}
+
+/* The paper reports y in a range and the readouts the metric table marks. */
+void bs_report_metrics(FILE *fp, const bs_result *r, const bs_reference *ref, int utf8)
+{
+	size_t n;
+	const bs_metric_def *defs = bs_metric_defs(&n);
+	int with_ref = ref && ref->source;
+	fprintf(fp, "\nReadouts, %g to %g s\n", r->trace.t0,
+		r->trace.t0 + (double)r->trace.n / r->trace.fs);
+	if (with_ref)
+		fprintf(fp, "  %-28s %14s %14s %9s\n", "", "bearingsim", ref->source, "diff");
+	for (size_t i = 0; i < n; i++) {
+		const bs_metric_def *m = &defs[i];
+		double v = m->get(&r->metrics) * m->display_scale;
+		char label[64];
+		if (strcmp(m->key, "disp_line") == 0 || strcmp(m->key, "env_line") == 0)
+			snprintf(label, sizeof label, "%s at %.3f Hz",
+				 strcmp(m->key, "disp_line") == 0 ? "y spectrum" : "envelope of y''",
+				 r->metrics.line_frequency);
+		else
+			snprintf(label, sizeof label, "%s", m->label);
+		const char *unit = bs_display_unit(m->display_unit, utf8);
+		fprintf(fp, "  %-28s %14.6g %-6s", label, v, unit);
+		if (with_ref && i < 64 && isfinite(ref->value[i])) {
+			double pv = ref->value[i] * m->display_scale;
+			fprintf(fp, " %14.6g %+8.2f%%", pv, 100 * (v - pv) / fabs(pv));
+		}
+		fputc('\n', fp);
+	}
+	const bs_solver_stats *st = &r->stats;
+	fprintf(fp, "\nSolver   %ld steps", st->steps);
+	if (st->rejected)
+		fprintf(fp, " (%ld rejected)", st->rejected);
+	if (st->edges)
+		fprintf(fp, ", %ld defect edges hit exactly", st->edges);
+	fprintf(fp, ", %ld evaluations, %.1f ms CPU\n", st->evaluations, r->cpu_seconds * 1e3);
+}
+
+static const char *const warn_paper =
+	"rk4 with a fixed step lets steps straddle the defect edges: with a defect these "
+	"numbers reproduce the paper but are not converged (try solver.method = rk4-aligned "
+	"or dp54, and --ensemble to see their spread)";
+static const char *const warn_bottom =
+	"the ball reaches the bottom of the defect (eq. 2 exceeds defect.depth_mm): the "
+	"depth is used as the drop";
+static const char *const warn_transient =
+	"the analysis window starts before 0.35 s: start-up transients may remain in it";
+
+static int warnings(const bs_result *r, const char **out)
+{
+	int n = 0;
+	const bs_scenario *sc = &r->scenario;
+	if (sc->solver.method == BS_METHOD_RK4 && sc->defect.shape != BS_DEFECT_NONE)
+		out[n++] = warn_paper;
+	if (sc->defect.shape != BS_DEFECT_NONE && r->derived.bottomed_out)
+		out[n++] = warn_bottom;
+	if (sc->analysis.window_start < 0.35)
+		out[n++] = warn_transient;
+	return n;
+}
+
+int bs_result_warning_count(const bs_result *r)
+{
+	const char *w[8];
+	return warnings(r, w);
+}
+
+const char *bs_result_warning(const bs_result *r, int i)
+{
+	const char *w[8];
+	int n = warnings(r, w);
+	return i >= 0 && i < n ? w[i] : NULL;
+}
+
+void bs_report_warnings(FILE *fp, const bs_result *r)
+{
+	const char *w[8];
+	int n = warnings(r, w);
+	for (int i = 0; i < n; i++)
+		fprintf(fp, "Note: %s.\n", w[i]);
+}
+
+void bs_json_scenario(bs_json *j, const bs_scenario *sc)
+{
+	size_t n;
+	const bs_param *p = bs_params(&n);
+	bs_json_object_begin(j, "scenario");
+	const char *group = NULL;
+	size_t glen = 0;
+	for (size_t i = 0; i < n; i++) {
+		const char *dot = strchr(p[i].key, '.');
+		size_t len = (size_t)(dot - p[i].key);
+		if (!group || len != glen || strncmp(group, p[i].key, len) != 0) {
+			if (group)
+				bs_json_object_end(j);
+			group = p[i].key;
+			glen = len;
+			char name[32];
+			snprintf(name, sizeof name, "%.*s", (int)len, group);
+			bs_json_object_begin(j, name);
+		}
+		if (p[i].type == BS_PARAM_CHOICE) {
+			char text[48];
+			bs_param_format(sc, &p[i], text, sizeof text);
+			bs_json_string(j, dot + 1, text);
+		} else if (p[i].type == BS_PARAM_INT) {
+			bs_json_int(j, dot + 1, (long long)bs_param_get(sc, &p[i]));
+		} else {
+			bs_json_number(j, dot + 1, bs_param_get(sc, &p[i]));
+		}
+	}
+	if (group)
+		bs_json_object_end(j);
+	bs_json_object_end(j);
+}
+
+void bs_json_derived(bs_json *j, const bs_scenario *sc, const bs_derived *d)
+{
+	bs_json_object_begin(j, "derived");
+	bs_json_number(j, "stiffness", d->stiffness);
+	bs_json_string(j, "stiffness_source", d->stiffness_overridden ? "given"
+		       : sc->bearing.stiffness_model == BS_STIFFNESS_HARRIS ? "harris"
+									   : "hamrock-brewe");
+	bs_json_number(j, "stiffness_inner", d->stiffness_inner);
+	bs_json_number(j, "stiffness_outer", d->stiffness_outer);
+	bs_json_number(j, "stiffness_hamrock_brewe", d->stiffness_hamrock_brewe);
+	bs_json_number(j, "stiffness_harris", d->stiffness_harris);
+	bs_json_number(j, "dmax", d->dmax);
+	bs_json_number(j, "dmax_geometric", d->dmax_geometric);
+	bs_json_bool(j, "bottomed_out", d->bottomed_out);
+	bs_json_number(j, "defect_span", d->defect_span);
+	bs_json_number(j, "defect_span_paper", d->defect_span_paper);
+	bs_json_number(j, "defect_span_geometric", d->defect_span_geometric);
+	bs_json_number(j, "defect_duration", d->defect_duration);
+	bs_json_number(j, "omega_shaft", d->omega_shaft);
+	bs_json_number(j, "omega_cage", d->omega_cage);
+	bs_json_object_begin(j, "freq");
+	bs_json_number(j, "shaft", d->freq.shaft);
+	bs_json_number(j, "ftf", d->freq.ftf);
+	bs_json_number(j, "bpfo", d->freq.bpfo);
+	bs_json_number(j, "bpfi", d->freq.bpfi);
+	bs_json_number(j, "bsf", d->freq.bsf);
+	bs_json_number(j, "bsf2", d->freq.bsf2);
+	bs_json_number(j, "vcf", d->freq.vcf);
+	bs_json_object_end(j);
+	bs_json_object_end(j);
+}
+
+void bs_json_result_body(bs_json *j, const bs_result *r)
+{
+	const bs_solver_stats *st = &r->stats;
+	bs_json_object_begin(j, "solver");
+	bs_json_string(j, "method", bs_method_name(r->scenario.solver.method));
+	bs_json_int(j, "steps", st->steps);
+	bs_json_int(j, "rejected", st->rejected);
+	bs_json_int(j, "evaluations", st->evaluations);
+	bs_json_int(j, "edges", st->edges);
+	bs_json_number(j, "step_min", st->step_min);
+	bs_json_number(j, "step_max", st->step_max);
+	bs_json_number(j, "cpu_seconds", r->cpu_seconds);
+	bs_json_object_end(j);
+
+	bs_json_object_begin(j, "window");
+	bs_json_number(j, "start", r->trace.t0);
+	bs_json_number(j, "end", r->trace.t0 + (double)r->trace.n / r->trace.fs);
+	bs_json_int(j, "samples", (long long)r->trace.n);
+	bs_json_number(j, "sample_rate", r->trace.fs);
+	bs_json_number(j, "resolution", r->disp.df);
+	bs_json_object_end(j);
+
+	size_t n;
+	const bs_metric_def *defs = bs_metric_defs(&n);
+	bs_json_object_begin(j, "metrics");
+	for (size_t i = 0; i < n; i++)
+		bs_json_number(j, defs[i].key, defs[i].get(&r->metrics));
+	bs_json_object_end(j);
+
+	bs_json_array_begin(j, "warnings");
+	for (int i = 0; i < bs_result_warning_count(r); i++)
+		bs_json_string(j, NULL, bs_result_warning(r, i));
+	bs_json_array_end(j);
+}

@@ -1,0 +1,97 @@
+/* scenario_args.c - [FILE] [--preset NAME] [--set key=value]... */
+#include "cli/scenario_args.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "bearingsim/params.h"
+#include "cli/commands.h"
+#include "config/scenario_file.h"
+
+/* Value of an option given as "--name VALUE" or "--name=VALUE". */
+static int option_value(const char *name, int argc, char **argv, int *i, const char **value)
+{
+	const char *arg = argv[*i];
+	size_t len = strlen(name);
+	if (strncmp(arg, name, len) != 0)
+		return 0;
+	if (arg[len] == '=') {
+		*value = arg + len + 1;
+		(*i)++;
+		return 1;
+	}
+	if (arg[len] != '\0')
+		return 0;
+	if (*i + 1 >= argc) {
+		fprintf(stderr, "bearingsim: %s needs a value\n", name);
+		return -1;
+	}
+	*value = argv[*i + 1];
+	*i += 2;
+	return 1;
+}
+
+int bs_cli_scenario_option(bs_cli_scenario *cs, int argc, char **argv, int *i)
+{
+	const char *v;
+	int r;
+	if ((r = option_value("--preset", argc, argv, i, &v)) != 0) {
+		if (r > 0)
+			cs->preset = v;
+		return r;
+	}
+	if ((r = option_value("--set", argc, argv, i, &v)) != 0 ||
+	    (r = option_value("-s", argc, argv, i, &v)) != 0) {
+		if (r < 0)
+			return r;
+		if (cs->nsets == BS_CLI_MAX_SETS) {
+			fprintf(stderr, "bearingsim: more than %d --set options\n", BS_CLI_MAX_SETS);
+			return -1;
+		}
+		cs->sets[cs->nsets++] = v;
+		return 1;
+	}
+	return 0;
+}
+
+int bs_cli_scenario_file(bs_cli_scenario *cs, char **argv, int i)
+{
+	if (argv[i][0] == '-' || cs->file)
+		return 0;
+	cs->file = argv[i];
+	return 1;
+}
+
+int bs_cli_scenario_build(const bs_cli_scenario *cs, bs_scenario *out)
+{
+	bs_error err;
+	bs_error_clear(&err);
+	bs_scenario_default(out);
+	if (cs->preset && bs_scenario_load_preset(out, cs->preset, &err)) {
+		fprintf(stderr, "bearingsim: --preset %s: %s\n", cs->preset, err.msg);
+		return BS_EXIT_USAGE;
+	}
+	if (cs->file && bs_scenario_load_file(out, cs->file, &err)) {
+		fprintf(stderr, "bearingsim: %s\n", err.msg);
+		return BS_EXIT_USAGE;
+	}
+	for (int k = 0; k < cs->nsets; k++) {
+		if (bs_param_assign(out, cs->sets[k], &err)) {
+			fprintf(stderr, "bearingsim: --set %s: %s\n", cs->sets[k], err.msg);
+			return BS_EXIT_USAGE;
+		}
+	}
+	if (bs_scenario_validate(out, &err)) {
+		fprintf(stderr, "bearingsim: %s%s%s\n", cs->file ? cs->file : "",
+			cs->file ? ": " : "", err.msg);
+		return BS_EXIT_USAGE;
+	}
+	return 0;
+}
+
+void bs_cli_scenario_usage(void)
+{
+	puts("  FILE                 scenario file (libconfig); see examples/");
+	puts("  --preset NAME        apply a preset first (bearingsim presets lists them)");
+	puts("  --set KEY=VALUE      override one parameter (bearingsim params lists them)");
+}

@@ -1,0 +1,22 @@
+/*
+ * reference_file.h - published values kept beside a scenario, so that a run
+ * can print them next to its own readouts:
+ *
+ *     reference = { source = "paper"; y_min = -17.73e-6; acc_ptp = 9.415; };
+ *
+ * Keys are metric keys of metric_table.h, values in SI units.
+ */
+#ifndef BS_REFERENCE_FILE_H
+#define BS_REFERENCE_FILE_H
+
+#include "cli/report.h"
+
+/*
+ * Read the `reference` group of the scenario file at path into ref.  A file
+ * without one gives ref->source == NULL and BS_OK.  Unknown metric keys and
+ * non-numbers are errors naming file and line.  The source string is copied
+ * into storage that lives until the next call.
+ */
+int bs_reference_load(const char *path, bs_reference *ref, bs_error *err);
+
+#endif /* BS_REFERENCE_FILE_H */

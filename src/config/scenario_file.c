@@ -1,0 +1,226 @@
+/*
+ * scenario_file.c - libconfig reader and writer for scenarios and presets,
+ * driven entirely by the parameter table.
+ */
+#include "config/scenario_file.h"
+
+#include <libconfig.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "bearingsim/params.h"
+#include "io/atomic_file.h"
+#include "io/datadir.h"
+
+/* Presets may name presets; this bounds the chain (and breaks cycles). */
+#define MAX_PRESET_DEPTH 4
+
+static const char *const foreign_groups[] = { "sweep", "reference", NULL };
+
+int bs_scenario_file_foreign_group(const char *name)
+{
+	for (int i = 0; foreign_groups[i]; i++)
+		if (strcmp(foreign_groups[i], name) == 0)
+			return 1;
+	return 0;
+}
+
+static int load(bs_scenario *sc, const char *path, int depth, bs_error *err);
+
+/* Prefix err->msg with "file:line: ". */
+static int located(bs_error *err, int rc, const char *file, int line)
+{
+	if (!err)
+		return rc;
+	char msg[BS_ERROR_MSG_MAX];
+	snprintf(msg, sizeof msg, "%s", err->msg);
+	if (line > 0)
+		snprintf(err->msg, sizeof err->msg, "%.200s:%d: %.290s", file, line, msg);
+	else
+		snprintf(err->msg, sizeof err->msg, "%.200s: %.300s", file, msg);
+	return rc;
+}
+
+static const char *type_name(int type)
+{
+	switch (type) {
+	case CONFIG_TYPE_GROUP: return "a group";
+	case CONFIG_TYPE_INT:
+	case CONFIG_TYPE_INT64: return "an integer";
+	case CONFIG_TYPE_FLOAT: return "a number";
+	case CONFIG_TYPE_STRING: return "a string";
+	case CONFIG_TYPE_BOOL: return "a boolean";
+	case CONFIG_TYPE_ARRAY: return "an array";
+	case CONFIG_TYPE_LIST: return "a list";
+	default: return "a value";
+	}
+}
+
+static int apply_setting(bs_scenario *sc, const bs_param *p, config_setting_t *s, bs_error *err)
+{
+	int type = config_setting_type(s);
+	if (p->type == BS_PARAM_CHOICE) {
+		if (type != CONFIG_TYPE_STRING) {
+			char range[128];
+			bs_param_format_range(p, range, sizeof range);
+			return bs_error_set(err, BS_ERR_TYPE, p->key,
+					    "%s takes a string, one of %s (got %s)", p->key,
+					    range, type_name(type));
+		}
+		return bs_param_set_text(sc, p, config_setting_get_string(s), err);
+	}
+	double v;
+	if (type == CONFIG_TYPE_INT || type == CONFIG_TYPE_INT64)
+		v = (double)config_setting_get_int64(s);
+	else if (type == CONFIG_TYPE_FLOAT)
+		v = config_setting_get_float(s);
+	else
+		return bs_error_set(err, BS_ERR_TYPE, p->key, "%s takes %s%s%s (got %s)", p->key,
+				    p->type == BS_PARAM_INT ? "an integer" : "a number",
+				    p->unit[0] ? " in " : "", p->unit, type_name(type));
+	return bs_param_set(sc, p, v, err);
+}
+
+static int apply_group(bs_scenario *sc, config_setting_t *group, const char *path, bs_error *err)
+{
+	const char *gname = config_setting_name(group);
+	for (int i = 0; i < config_setting_length(group); i++) {
+		config_setting_t *s = config_setting_get_elem(group, (unsigned)i);
+		char key[96];
+		snprintf(key, sizeof key, "%s.%s", gname, config_setting_name(s));
+		const bs_param *p = bs_param_find(key);
+		int rc;
+		if (!p)
+			rc = bs_error_set(err, BS_ERR_UNKNOWN_KEY, key,
+					  "unknown parameter \"%s\" (bearingsim params lists them)", key);
+		else
+			rc = apply_setting(sc, p, s, err);
+		if (rc)
+			return located(err, rc, path, config_setting_source_line(s));
+	}
+	return BS_OK;
+}
+
+static int apply_preset_setting(bs_scenario *sc, config_setting_t *s, const char *path,
+				int depth, bs_error *err)
+{
+	if (config_setting_type(s) != CONFIG_TYPE_STRING)
+		return located(err, bs_error_set(err, BS_ERR_TYPE, "preset",
+						 "preset takes a string, the name of a preset"),
+			       path, config_setting_source_line(s));
+	if (depth >= MAX_PRESET_DEPTH)
+		return located(err, bs_error_set(err, BS_ERR_INVALID, "preset",
+						 "presets nest deeper than %d (a cycle?)",
+						 MAX_PRESET_DEPTH),
+			       path, config_setting_source_line(s));
+	char found[2048];
+	const char *name = config_setting_get_string(s);
+	if (bs_datadir_find("presets", name, found, sizeof found) != 0)
+		return located(err, bs_error_set(err, BS_ERR_IO, "preset",
+						 "no preset \"%s\" (%s)", name, found),
+			       path, config_setting_source_line(s));
+	return load(sc, found, depth + 1, err);
+}
+
+static int load(bs_scenario *sc, const char *path, int depth, bs_error *err)
+{
+	config_t cfg;
+	int rc = BS_OK;
+	config_init(&cfg);
+	if (config_read_file(&cfg, path) != CONFIG_TRUE) {
+		if (config_error_type(&cfg) == CONFIG_ERR_FILE_IO) {
+			rc = bs_error_set(err, BS_ERR_IO, "", "%s: cannot read the file", path);
+		} else {
+			const char *file = config_error_file(&cfg);
+			rc = bs_error_set(err, BS_ERR_PARSE, "", "%s:%d: %s", file ? file : path,
+					  config_error_line(&cfg), config_error_text(&cfg));
+		}
+		goto out;
+	}
+	config_setting_t *root = config_root_setting(&cfg);
+	/* The preset goes first wherever it stands, so the file's own keys win. */
+	config_setting_t *preset = config_setting_get_member(root, "preset");
+	if (preset && (rc = apply_preset_setting(sc, preset, path, depth, err)))
+		goto out;
+	for (int i = 0; i < config_setting_length(root); i++) {
+		config_setting_t *s = config_setting_get_elem(root, (unsigned)i);
+		const char *name = config_setting_name(s);
+		if (s == preset || bs_scenario_file_foreign_group(name))
+			continue;
+		if (config_setting_type(s) != CONFIG_TYPE_GROUP) {
+			rc = located(err, bs_error_set(err, BS_ERR_UNKNOWN_KEY, name,
+						       "\"%s\" is not a setting; parameters go in "
+						       "groups, like defect = { length_mm = 0.5; };",
+						       name),
+				     path, config_setting_source_line(s));
+			goto out;
+		}
+		if ((rc = apply_group(sc, s, path, err)))
+			goto out;
+	}
+out:
+	config_destroy(&cfg);
+	return rc;
+}
+
+int bs_scenario_load_file(bs_scenario *sc, const char *path, bs_error *err)
+{
+	return load(sc, path, 0, err);
+}
+
+int bs_scenario_load_preset(bs_scenario *sc, const char *name, bs_error *err)
+{
+	char found[2048];
+	if (bs_datadir_find("presets", name, found, sizeof found) != 0)
+		return bs_error_set(err, BS_ERR_IO, "preset", "no preset \"%s\" (%s)", name, found);
+	return load(sc, found, 1, err);
+}
+
+/* A double in a form libconfig reads back as a float, exactly enough. */
+static void format_float(double v, char *buf, size_t size)
+{
+	snprintf(buf, size, "%.12g", v);
+	if (!strpbrk(buf, ".eEni"))
+		strncat(buf, ".0", size - strlen(buf) - 1);
+}
+
+int bs_scenario_save_file(const bs_scenario *sc, const char *path, bs_error *err)
+{
+	bs_atomic_file af;
+	int rc = bs_atomic_open(&af, path, err);
+	if (rc)
+		return rc;
+	FILE *fp = af.fp;
+	fprintf(fp, "# bearingsim scenario (bearingsim params describes every key)\n");
+	size_t n;
+	const bs_param *p = bs_params(&n);
+	const char *group = NULL;
+	size_t glen = 0;
+	for (size_t i = 0; i < n; i++) {
+		const char *dot = strchr(p[i].key, '.');
+		size_t len = (size_t)(dot - p[i].key);
+		if (!group || len != glen || strncmp(group, p[i].key, len) != 0) {
+			if (group)
+				fprintf(fp, "};\n");
+			group = p[i].key;
+			glen = len;
+			fprintf(fp, "\n%.*s = {\n", (int)len, group);
+		}
+		char value[64], range[128];
+		if (p[i].type == BS_PARAM_CHOICE) {
+			char name[48];
+			bs_param_format(sc, &p[i], name, sizeof name);
+			snprintf(value, sizeof value, "\"%s\"", name);
+		} else if (p[i].type == BS_PARAM_INT) {
+			snprintf(value, sizeof value, "%d", (int)bs_param_get(sc, &p[i]));
+		} else {
+			format_float(bs_param_get(sc, &p[i]), value, sizeof value);
+		}
+		bs_param_format_range(&p[i], range, sizeof range);
+		fprintf(fp, "  %s = %s;  # %s; %s\n", dot + 1, value, p[i].help, range);
+	}
+	if (group)
+		fprintf(fp, "};\n");
+	return bs_atomic_commit(&af, err);
+}

@@ -1,0 +1,28 @@
+/* display_units.c - ASCII units to their typographic form. */
+#include "io/display_units.h"
+
+#include <langinfo.h>
+#include <string.h>
+#include <strings.h>
+
+int bs_locale_is_utf8(void)
+{
+	const char *cs = nl_langinfo(CODESET);
+	return cs && (strcasecmp(cs, "UTF-8") == 0 || strcasecmp(cs, "utf8") == 0);
+}
+
+const char *bs_display_unit(const char *ascii_unit, int utf8)
+{
+	static const char *const map[][2] = {
+		{ "um", "\xc2\xb5m" },
+		{ "m/s^2", "m/s\xc2\xb2" },
+		{ "deg", "\xc2\xb0" },
+		{ "mm/s", "mm/s" },
+	};
+	if (!utf8 || !ascii_unit)
+		return ascii_unit ? ascii_unit : "";
+	for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
+		if (strcmp(map[i][0], ascii_unit) == 0)
+			return map[i][1];
+	return ascii_unit;
+}
