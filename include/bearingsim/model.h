@@ -29,6 +29,8 @@ typedef struct bs_model {
 	double half_span;           /* half the angular span, rad */
 	double sin_half_span;       /* sin(half_span): in defect when |sin(theta - alpha)| <= it */
 	double cos_alpha, sin_alpha;
+	double inv_pitch;           /* Z / (2 pi), balls per radian */
+	int reach;                  /* balls either side of the centre to test for membership */
 	double ball_cos[BS_MAX_BALLS]; /* cos, sin of 2 pi (i-1)/Z */
 	double ball_sin[BS_MAX_BALLS];
 } bs_model;

@@ -23,6 +23,8 @@ void bs_model_init(bs_model *m, const bs_scenario *sc, const bs_derived *d)
 	m->half_span = d->defect_span / 2;
 	/* In-defect test |sin(theta - alpha)| <= sin(half span): precise for small spans. */
 	m->sin_half_span = sin(m->half_span);
+	m->inv_pitch = m->balls / (2 * M_PI);
+	m->reach = (int)ceil(m->half_span * m->inv_pitch) + 1;
 	m->cos_alpha = cos(m->alpha);
 	m->sin_alpha = sin(m->alpha);
 	for (int i = 0; i < m->balls; i++) {
@@ -34,21 +36,27 @@ void bs_model_init(bs_model *m, const bs_scenario *sc, const bs_derived *d)
 
 void bs_model_balls_from(const bs_model *m, double t, double cc, double cs, bs_balls *b)
 {
-	uint64_t in = 0;
 	b->t = t;
 	for (int i = 0; i < m->balls; i++) {
-		double c = cc * m->ball_cos[i] - cs * m->ball_sin[i];
-		double s = cs * m->ball_cos[i] + cc * m->ball_sin[i];
-		b->c[i] = c;
-		b->s[i] = s;
-		if (m->shape != BS_DEFECT_NONE) {
-			double along = c * m->cos_alpha + s * m->sin_alpha;  /* cos(theta - alpha) */
-			double across = s * m->cos_alpha - c * m->sin_alpha; /* sin(theta - alpha) */
-			if (along > 0 && fabs(across) <= m->sin_half_span)
-				in |= (uint64_t)1 << i;
-		}
+		b->c[i] = cc * m->ball_cos[i] - cs * m->ball_sin[i];
+		b->s[i] = cs * m->ball_cos[i] + cc * m->ball_sin[i];
 	}
-	b->in_defect = in;
+	b->in_defect = 0;
+	if (m->shape == BS_DEFECT_NONE)
+		return;
+	/* Only the balls nearest the defect centre can be in it: with a span
+	 * below the ball pitch that is one ball, at most two. */
+	double q = (m->alpha - m->omega_cage * t) * m->inv_pitch;
+	double rel = q - m->balls * floor(q / m->balls); /* in [0, Z) */
+	int near = (int)rel + m->balls; /* the ball just behind the centre, + Z */
+	for (int k = near - m->reach + 1; k <= near + m->reach; k++) {
+		int i = k % m->balls;
+		double c = b->c[i], s = b->s[i];
+		double along = c * m->cos_alpha + s * m->sin_alpha;  /* cos(theta - alpha) */
+		double across = s * m->cos_alpha - c * m->sin_alpha; /* sin(theta - alpha) */
+		if (along > 0 && fabs(across) <= m->sin_half_span)
+			b->in_defect |= (uint64_t)1 << i;
+	}
 }
 
 void bs_model_balls(const bs_model *m, double t, bs_balls *b)
@@ -84,7 +92,7 @@ int bs_model_deriv(const bs_model *m, const bs_balls *b, uint64_t membership,
 	int contacts = 0;
 	for (int i = 0; i < m->balls; i++) {
 		double c = b->c[i], sn = b->s[i];
-		double delta = x * c + y * sn - m->clearance;
+		double delta = x * c + y * sn - m->clearance; /* eq. (5) */
 		if (in & ((uint64_t)1 << i)) {
 			double u = m->shape == BS_DEFECT_HALFSINE
 					   ? atan2(sn * m->cos_alpha - c * m->sin_alpha,

@@ -36,7 +36,12 @@ bs_sim *bs_sim_new(const bs_scenario *sc, const bs_derived *d, bs_error *err)
 	sim->s[1] = sc->initial.y;
 	sim->s[2] = sc->initial.vx;
 	sim->s[3] = sc->initial.vy;
-	sim->b1.t = NAN;
+	sim->b0 = &sim->tables[0];
+	sim->bm = &sim->tables[1];
+	sim->b1 = &sim->tables[2];
+	sim->b0->t = sim->b1->t = NAN;
+	sim->rot_half[0] = cos(sim->m.omega_cage * sim->h / 2);
+	sim->rot_half[1] = sin(sim->m.omega_cage * sim->h / 2);
 
 	double fs = bs_scenario_sample_rate(sc);
 	size_t n = bs_scenario_window_samples(sc);

@@ -35,7 +35,9 @@ struct bs_sim {
 	int f_valid;
 	uint64_t mask;        /* defect membership of the current inter-edge interval */
 	int mask_valid;
-	bs_balls b0, bm, b1;  /* ball tables at a step's three distinct times */
+	bs_balls tables[3];   /* ball tables at a step's three distinct times, */
+	bs_balls *b0, *bm, *b1; /* rotated by pointer: a table is 1 KiB */
+	double rot_half[2];   /* cos, sin of the cage's turn in h/2 */
 
 	bs_step last;
 	bs_trace tr;

@@ -25,8 +25,14 @@ struct bs_fft_ws {
 	fftw_complex *full;    /* n, for the analytic signal */
 	double *env;           /* n, envelope scratch */
 	fftw_plan r2c;         /* real -> half */
-	fftw_plan c2c_back;    /* full -> full, inverse */
+	fftw_plan c2c_back;    /* full -> full, inverse; made on first use */
 };
+
+/* |re + i im| without hypot's overflow care, which costs more than the FFT. */
+static inline double magnitude(double re, double im)
+{
+	return sqrt(re * re + im * im);
+}
 
 int bs_spectrum_init(bs_spectrum *sp, size_t bins, double df)
 {
@@ -90,9 +96,8 @@ bs_fft_ws *bs_fft_ws_new(size_t n, bs_error *err)
 	/* ESTIMATE: deterministic and instant; MEASURE would time the machine. */
 	pthread_mutex_lock(&planner_lock);
 	ws->r2c = fftw_plan_dft_r2c_1d((int)n, ws->real, ws->half, FFTW_ESTIMATE);
-	ws->c2c_back = fftw_plan_dft_1d((int)n, ws->full, ws->full, FFTW_BACKWARD, FFTW_ESTIMATE);
 	pthread_mutex_unlock(&planner_lock);
-	if (!ws->r2c || !ws->c2c_back) {
+	if (!ws->r2c) {
 		bs_fft_ws_free(ws);
 		bs_error_set(err, BS_ERR_FFT, "", "FFTW could not plan a transform of length %zu", n);
 		return NULL;
@@ -119,7 +124,7 @@ static int spectrum_of_real(bs_fft_ws *ws, double fs, int scaling, bs_spectrum *
 	fftw_execute(ws->r2c);
 	double inv_n = 1.0 / (double)n;
 	for (size_t k = 0; k < bins; k++) {
-		double a = cabs(ws->half[k]) * inv_n;
+		double a = magnitude(creal(ws->half[k]), cimag(ws->half[k])) * inv_n;
 		/* Bins with a mirror image (all but DC and, for even n, Nyquist)
 		 * carry half the power of their component. */
 		int mirrored = k > 0 && 2 * k != n;
@@ -157,37 +162,61 @@ static double mean_of(const double *x, size_t n)
 	return s / (double)n;
 }
 
+/* Samples between exact re-computations of the mixing phasor. */
+#define PHASOR_RESYNC 256
+
 /* Complex demodulation: mix the band down to DC and low-pass it. */
 static void envelope_demod(bs_fft_ws *ws, const double *x, double fs, double lo,
 			   double hi, int order, double *env)
 {
 	size_t n = ws->n;
-	double mean = mean_of(x, n), f0 = (lo + hi) / 2, cycles = f0 / fs;
-	fftw_complex *z = ws->full;
+	double mean = mean_of(x, n), cycles = (lo + hi) / 2 / fs;
+	/* Split complex storage so the filter loop runs on plain doubles. */
+	double *zr = ws->real, *zi = (double *)ws->full;
+	double step_c = cos(-2 * M_PI * cycles), step_s = sin(-2 * M_PI * cycles);
+	double pc = 1, ps = 0;
 	for (size_t k = 0; k < n; k++) {
-		/* fmod keeps the phase exact for long signals. */
-		double ph = -2 * M_PI * fmod(cycles * (double)k, 1.0);
-		z[k] = (x[k] - mean) * (cos(ph) + I * sin(ph));
+		if (k % PHASOR_RESYNC == 0) { /* fmod keeps the phase exact for long signals */
+			double ph = -2 * M_PI * fmod(cycles * (double)k, 1.0);
+			pc = cos(ph);
+			ps = sin(ph);
+		}
+		double v = x[k] - mean;
+		zr[k] = v * pc;
+		zi[k] = v * ps;
+		double c = pc * step_c - ps * step_s;
+		ps = ps * step_c + pc * step_s;
+		pc = c;
 	}
 	double h[order + 1];
 	bs_fir_lowpass(order, (hi - lo) / 2 / (fs / 2), h);
 	/* 'same' convolution: output k is centred on input k. */
 	long half = order / 2;
 	for (long k = 0; k < (long)n; k++) {
-		double complex acc = 0;
+		double ar = 0, ai = 0;
 		long j0 = k + half - (long)n + 1 > 0 ? k + half - (long)n + 1 : 0;
 		long j1 = k + half < order ? k + half : order;
-		for (long j = j0; j <= j1; j++)
-			acc += h[j] * z[k + half - j];
-		env[k] = 2 * cabs(acc);
+		for (long j = j0; j <= j1; j++) {
+			ar += h[j] * zr[k + half - j];
+			ai += h[j] * zi[k + half - j];
+		}
+		env[k] = 2 * magnitude(ar, ai);
 	}
 }
 
 /* |analytic signal|, optionally after an ideal band-pass [lo, hi]. */
-static void envelope_hilbert(bs_fft_ws *ws, const double *x, double fs, int band,
-			     double lo, double hi, double *env)
+static int envelope_hilbert(bs_fft_ws *ws, const double *x, double fs, int band,
+			    double lo, double hi, double *env)
 {
 	size_t n = ws->n, bins = n / 2 + 1;
+	if (!ws->c2c_back) { /* only the Hilbert methods need the inverse transform */
+		pthread_mutex_lock(&planner_lock);
+		ws->c2c_back = fftw_plan_dft_1d((int)n, ws->full, ws->full, FFTW_BACKWARD,
+						FFTW_ESTIMATE);
+		pthread_mutex_unlock(&planner_lock);
+		if (!ws->c2c_back)
+			return BS_ERR_FFT;
+	}
 	double mean = mean_of(x, n);
 	for (size_t k = 0; k < n; k++)
 		ws->real[k] = x[k] - mean;
@@ -206,7 +235,8 @@ static void envelope_hilbert(bs_fft_ws *ws, const double *x, double fs, int band
 	}
 	fftw_execute(ws->c2c_back);
 	for (size_t k = 0; k < n; k++)
-		env[k] = cabs(ws->full[k]) / (double)n;
+		env[k] = magnitude(creal(ws->full[k]), cimag(ws->full[k])) / (double)n;
+	return BS_OK;
 }
 
 int bs_envelope_spectrum(bs_fft_ws *ws, const double *x, double fs,
@@ -224,8 +254,9 @@ int bs_envelope_spectrum(bs_fft_ws *ws, const double *x, double fs,
 	double *env = envelope ? envelope : ws->env;
 	if (opts->method == BS_ENVELOPE_DEMOD)
 		envelope_demod(ws, x, fs, lo, hi, order, env);
-	else
-		envelope_hilbert(ws, x, fs, opts->method == BS_ENVELOPE_HILBERT_BAND, lo, hi, env);
+	else if (envelope_hilbert(ws, x, fs, opts->method == BS_ENVELOPE_HILBERT_BAND, lo, hi, env))
+		return bs_error_set(err, BS_ERR_FFT, "", "FFTW could not plan a transform of length %zu",
+				    n);
 	double mean = mean_of(env, n);
 	for (size_t k = 0; k < n; k++)
 		ws->real[k] = env[k] - mean;
