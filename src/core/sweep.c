@@ -1,0 +1,235 @@
+/*
+ * sweep.c - the parallel runner of a parameter study (see sweep.h).
+ *
+ * A pool of threads takes points from a shared counter; each point is an
+ * independent bs_run (or ensemble) of base + point, written into its own
+ * row, so the order of completion never shows in the result.  One mutex
+ * guards the counter, the progress state and the callback.
+ */
+#include "bearingsim/sweep.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "bearingsim/metric_table.h"
+
+typedef struct pool {
+	const bs_sweep_grid *g;
+	const bs_scenario *base;
+	const size_t *points;      /* NULL: identity */
+	size_t n;
+	const bs_sweep_opts *o;
+	bs_sweep_row *rows;
+	size_t nmetrics;
+	const bs_metric_def *metrics;
+
+	pthread_mutex_t lock;
+	size_t next;               /* next position to take */
+	size_t finished;
+	double *fraction;          /* per worker: fraction of its running point */
+	int nworkers;
+} pool;
+
+typedef struct worker {
+	pool *pl;
+	int id;
+} worker;
+
+int bs_sweep_default_jobs(void)
+{
+	long n = sysconf(_SC_NPROCESSORS_ONLN);
+	return n >= 1 ? (int)(n > 1024 ? 1024 : n) : 1;
+}
+
+void bs_sweep_rows_done(bs_sweep_row *rows, size_t n)
+{
+	if (!rows)
+		return;
+	for (size_t j = 0; j < n; j++)
+		bs_spectrum_done(&rows[j].env);
+}
+
+static int cancelled(const pool *pl)
+{
+	return pl->o->cancel && atomic_load(pl->o->cancel);
+}
+
+/* Call the user's callback; the lock is held. */
+static void report(pool *pl, long last)
+{
+	if (!pl->o->progress)
+		return;
+	bs_sweep_progress p = { pl->finished, pl->n, (double)pl->finished, last };
+	for (int w = 0; w < pl->nworkers; w++)
+		p.done += pl->fraction[w];
+	pl->o->progress(pl->o->user, &p);
+}
+
+static void run_progress(void *user, double fraction)
+{
+	worker *wk = user;
+	pool *pl = wk->pl;
+	pthread_mutex_lock(&pl->lock);
+	pl->fraction[wk->id] = fraction;
+	report(pl, -1);
+	pthread_mutex_unlock(&pl->lock);
+}
+
+/* Keep the envelope spectrum up to the plot's upper frequency. */
+static int keep_env(bs_sweep_row *row, const bs_result *r)
+{
+	const bs_spectrum *env = &r->env;
+	size_t bins = env->n;
+	double fmax = r->scenario.plot.max_frequency;
+	if (env->df > 0 && fmax / env->df + 1 < (double)bins)
+		bins = (size_t)(fmax / env->df) + 1;
+	if (bs_spectrum_init(&row->env, bins, env->df))
+		return BS_ERR_NOMEM;
+	memcpy(row->env.amp, env->amp, bins * sizeof *env->amp);
+	return BS_OK;
+}
+
+static void run_point(pool *pl, worker *wk, size_t j)
+{
+	bs_sweep_row *row = &pl->rows[j];
+	bs_scenario sc = *pl->base;
+	bs_error err;
+	bs_error_clear(&err);
+	int rc = bs_sweep_grid_apply(pl->g, row->index, &sc, &err);
+	bs_result r;
+	memset(&r, 0, sizeof r);
+	if (!rc) {
+		bs_run_hooks hooks = { run_progress, wk, pl->o->cancel };
+		rc = bs_run(&sc, &hooks, &r, &err);
+	}
+	row->status = rc;
+	if (rc) {
+		snprintf(row->error, sizeof row->error, "%.250s",
+			 err.msg[0] ? err.msg : bs_strerror(rc));
+		return;
+	}
+	row->members = 1;
+	for (size_t m = 0; m < pl->nmetrics; m++) {
+		double v = pl->metrics[m].get(&r.metrics);
+		row->value[m] = row->p05[m] = row->p95[m] = v;
+	}
+	row->dmax = r.derived.dmax;
+	row->bottomed_out = r.derived.bottomed_out;
+	row->cpu_seconds = r.cpu_seconds;
+	if (pl->o->keep_spectra && keep_env(row, &r)) {
+		row->status = BS_ERR_NOMEM;
+		snprintf(row->error, sizeof row->error, "cannot keep the envelope spectrum");
+	}
+	bs_result_done(&r);
+}
+
+static void *work(void *arg)
+{
+	worker *wk = arg;
+	pool *pl = wk->pl;
+	for (;;) {
+		pthread_mutex_lock(&pl->lock);
+		if (pl->next >= pl->n || cancelled(pl)) {
+			pthread_mutex_unlock(&pl->lock);
+			break;
+		}
+		size_t j = pl->next++;
+		pl->fraction[wk->id] = 0;
+		pthread_mutex_unlock(&pl->lock);
+
+		run_point(pl, wk, j);
+
+		pthread_mutex_lock(&pl->lock);
+		pl->fraction[wk->id] = 0;
+		pl->finished++;
+		report(pl, (long)j);
+		pthread_mutex_unlock(&pl->lock);
+	}
+	return NULL;
+}
+
+static void init_rows(pool *pl)
+{
+	for (size_t j = 0; j < pl->n; j++) {
+		bs_sweep_row *row = &pl->rows[j];
+		memset(row, 0, sizeof *row);
+		row->index = pl->points ? pl->points[j] : j;
+		row->status = BS_ERR_CANCELLED;
+		for (size_t m = 0; m < BS_SWEEP_MAX_METRICS; m++)
+			row->value[m] = row->p05[m] = row->p95[m] = NAN;
+	}
+}
+
+int bs_sweep_run(const bs_sweep_grid *g, const bs_scenario *base, const size_t *points,
+		 size_t npoints, const bs_sweep_opts *opts, bs_sweep_row *rows,
+		 bs_error *err)
+{
+	static const bs_sweep_opts none;
+	pool pl;
+	memset(&pl, 0, sizeof pl);
+	pl.g = g;
+	pl.base = base;
+	pl.points = points;
+	pl.n = points ? npoints : bs_sweep_grid_size(g);
+	pl.o = opts ? opts : &none;
+	pl.rows = rows;
+	pl.metrics = bs_metric_defs(&pl.nmetrics);
+	bs_error_clear(err);
+	if (pl.nmetrics > BS_SWEEP_MAX_METRICS)
+		return bs_error_set(err, BS_ERR_INVALID, "",
+				    "the metric table has %zu rows, a sweep row holds %d",
+				    pl.nmetrics, BS_SWEEP_MAX_METRICS);
+	size_t size = bs_sweep_grid_size(g);
+	for (size_t j = 0; points && j < npoints; j++)
+		if (points[j] >= size)
+			return bs_error_set(err, BS_ERR_INVALID, "",
+					    "point %zu is outside the grid of %zu", points[j], size);
+	if (pl.o->ensemble > 1)
+		return bs_error_set(err, BS_ERR_INVALID, "ensemble",
+				    "ensembles are not available in this build");
+	init_rows(&pl);
+	if (pl.n == 0)
+		return BS_OK;
+
+	int jobs = pl.o->jobs > 0 ? pl.o->jobs : bs_sweep_default_jobs();
+	if ((size_t)jobs > pl.n)
+		jobs = (int)pl.n;
+	pl.nworkers = jobs;
+	pl.fraction = calloc((size_t)jobs, sizeof *pl.fraction);
+	worker *wk = calloc((size_t)jobs, sizeof *wk);
+	pthread_t *tid = calloc((size_t)jobs, sizeof *tid);
+	int rc = BS_OK;
+	if (!pl.fraction || !wk || !tid) {
+		rc = bs_error_set(err, BS_ERR_NOMEM, "", "cannot allocate %d workers", jobs);
+		goto out;
+	}
+	pthread_mutex_init(&pl.lock, NULL);
+	for (int w = 0; w < jobs; w++) {
+		wk[w].pl = &pl;
+		wk[w].id = w;
+	}
+	/* Worker 0 is this thread: one job needs no thread at all. */
+	int started = 1;
+	for (int w = 1; w < jobs; w++, started++)
+		if (pthread_create(&tid[w], NULL, work, &wk[w]) != 0)
+			break;
+	work(&wk[0]);
+	for (int w = 1; w < started; w++)
+		pthread_join(tid[w], NULL);
+	pthread_mutex_destroy(&pl.lock);
+
+	for (size_t j = 0; j < pl.n; j++)
+		if (rows[j].status == BS_ERR_CANCELLED) {
+			rc = bs_error_set(err, BS_ERR_CANCELLED, "", "the sweep was cancelled");
+			break;
+		}
+out:
+	free(pl.fraction);
+	free(wk);
+	free(tid);
+	return rc;
+}
