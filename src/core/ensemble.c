@@ -1,0 +1,320 @@
+/*
+ * ensemble.c - perturbed-initial-state ensembles on a pool of pthreads, and
+ * their percentile summaries (see ensemble.h).
+ *
+ * References: R. J. Hyndman, Y. Fan, "Sample quantiles in statistical
+ * packages", Am. Stat. 50 (1996) 361-365 (definition 7, numpy's default);
+ * G. Steele, D. Lea, C. Flood, "Fast splittable pseudorandom number
+ * generators", OOPSLA 2014 (the SplitMix64 finaliser used as a counter-based
+ * generator, so member i's perturbation depends on (seed, i) only).
+ */
+#include "bearingsim/ensemble.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+/*
+ * Thresholds on the relative 5-95 % spread, (p95 - p05) / |median|.
+ *
+ * Measured (tests/bench/bench_solver.c prints the table; numbers in the
+ * issue-3 report): with eps = 1e-10, members of periodic cases (normal
+ * bearing, rectangular 0.05 and 0.25 mm, half-sine 0.5 mm past its
+ * transient) agree to better than 1e-5 in every metric, because a stable
+ * periodic orbit forgets the perturbation.  Chaotic cases spread by 5-60 %
+ * in PTP of y and y'' and in the extremes, and by 0.3-5 % in RMS values
+ * and envelope lines.  Between 1e-5 and the chaotic spreads there are more
+ * than two decades, so the threshold is not delicate; it is set where a
+ * spread starts to matter to a reader of the number:
+ *  - 1 % for the amplitudes people quote (PTP, extremes, RMS, lines): a
+ *    number that moves by more than 1 % with a 1e-10 nudge of x0 is not a
+ *    property of the bearing but of the run;
+ *  - 5 % for crest factor and kurtosis, ratios of peaks that vary more
+ *    even between well-converged periodic responses of similar cases;
+ *  - frequencies (the VCF bin and the largest envelope line's frequency)
+ *    take no part in the verdict: the bin is fixed by the window, and the
+ *    largest line can jump between two near-equal harmonics.
+ */
+static const struct {
+	const char *key;
+	double threshold;
+	int verdict;
+} thresholds[] = {
+	{ "crest_factor", 0.05, 1 },
+	{ "kurtosis", 0.05, 1 },
+	{ "env_peak_frequency", 0.05, 0 },
+	{ "line_frequency", 0.01, 0 },
+};
+#define DEFAULT_THRESHOLD 0.01
+
+double bs_ensemble_threshold(const char *key, int *verdict)
+{
+	for (size_t i = 0; i < sizeof thresholds / sizeof thresholds[0]; i++)
+		if (strcmp(thresholds[i].key, key) == 0) {
+			if (verdict)
+				*verdict = thresholds[i].verdict;
+			return thresholds[i].threshold;
+		}
+	if (verdict)
+		*verdict = 1;
+	return DEFAULT_THRESHOLD;
+}
+
+void bs_ensemble_opts_default(bs_ensemble_opts *o)
+{
+	o->members = 1;
+	o->perturbation = BS_ENSEMBLE_DEFAULT_PERTURBATION;
+	o->seed = BS_ENSEMBLE_DEFAULT_SEED;
+	o->jobs = 0;
+}
+
+int bs_ensemble_default_jobs(void)
+{
+	long n = sysconf(_SC_NPROCESSORS_ONLN);
+	return n >= 1 ? (int)(n > 256 ? 256 : n) : 1;
+}
+
+/* SplitMix64 finaliser: a bijective mix of a 64-bit counter. */
+static uint64_t mix64(uint64_t z)
+{
+	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+	z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+	return z ^ (z >> 31);
+}
+
+/* Uniform in [-1, 1) from (seed, member, draw). */
+static double uniform_pm1(uint64_t seed, int member, int draw)
+{
+	uint64_t key = mix64(seed + 0x9e3779b97f4a7c15u * ((uint64_t)member * 2 + 1));
+	uint64_t z = mix64(key + 0x9e3779b97f4a7c15u * (uint64_t)(draw + 1));
+	return (double)(z >> 11) * 0x1p-52 - 1.0;
+}
+
+void bs_ensemble_member_initial(const bs_scenario *sc, const bs_ensemble_opts *opts,
+				int i, bs_initial *out)
+{
+	*out = sc->initial;
+	if (i == 0 || opts->perturbation == 0)
+		return;
+	double len = fmax(hypot(sc->initial.x, sc->initial.y), 1e-6);
+	double a = opts->perturbation * len;
+	out->x += a * uniform_pm1(opts->seed, i, 0);
+	out->y += a * uniform_pm1(opts->seed, i, 1);
+}
+
+double bs_percentile_sorted(const double *sorted, size_t n, double p)
+{
+	if (n == 0)
+		return NAN;
+	if (n == 1 || p <= 0)
+		return sorted[0];
+	if (p >= 1)
+		return sorted[n - 1];
+	double r = p * (double)(n - 1);
+	size_t lo = (size_t)floor(r);
+	if (lo >= n - 1)
+		return sorted[n - 1];
+	double f = r - (double)lo;
+	/* a + f (b - a) is exact at f = 0 and keeps equal neighbours equal */
+	return sorted[lo] + f * (sorted[lo + 1] - sorted[lo]);
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return (x > y) - (x < y);
+}
+
+void bs_ensemble_summarise(double *values, size_t n, double threshold, bs_ensemble_stat *out)
+{
+	memset(out, 0, sizeof *out);
+	out->threshold = threshold;
+	out->verdict = 1;
+	for (size_t i = 0; i < n; i++)
+		if (!isfinite(values[i])) {
+			out->median = out->p05 = out->p95 = out->min = out->max = NAN;
+			out->spread = NAN;
+			out->sensitive = 1;
+			return;
+		}
+	qsort(values, n, sizeof *values, cmp_double);
+	out->median = bs_percentile_sorted(values, n, 0.5);
+	out->p05 = bs_percentile_sorted(values, n, 0.05);
+	out->p95 = bs_percentile_sorted(values, n, 0.95);
+	out->min = n ? values[0] : NAN;
+	out->max = n ? values[n - 1] : NAN;
+	double w = out->p95 - out->p05;
+	if (n == 0)
+		out->spread = NAN;
+	else if (w == 0)
+		out->spread = 0;
+	else
+		out->spread = out->median != 0 ? w / fabs(out->median) : INFINITY;
+	out->sensitive = out->spread > threshold;
+}
+
+typedef struct pool {
+	const bs_scenario *sc;
+	const bs_ensemble_opts *opts;
+	const bs_run_hooks *hooks;
+	bs_ensemble *out;
+	atomic_int next;       /* next member to start */
+	atomic_int stop;       /* set on failure or external cancel: members stop */
+	pthread_mutex_t lock;  /* guards everything below and the progress hook */
+	int done;
+	int fail_member;       /* lowest failing member, -1 when none */
+	bs_error fail_err;
+	double cpu;
+} pool;
+
+/* bs_run's progress hook: forward the caller's cancel flag to the pool. */
+static void member_progress(void *user, double fraction)
+{
+	(void)fraction;
+	pool *p = user;
+	if (p->hooks && p->hooks->cancel && atomic_load(p->hooks->cancel))
+		atomic_store(&p->stop, 1);
+}
+
+static void *worker(void *arg)
+{
+	pool *p = arg;
+	int n = p->out->members;
+	bs_run_hooks rh = { .progress = member_progress, .user = p, .cancel = &p->stop };
+	for (;;) {
+		if (atomic_load(&p->stop))
+			break;
+		if (p->hooks && p->hooks->cancel && atomic_load(p->hooks->cancel)) {
+			atomic_store(&p->stop, 1);
+			break;
+		}
+		int i = atomic_fetch_add(&p->next, 1);
+		if (i >= n)
+			break;
+		bs_scenario sc = *p->sc;
+		bs_ensemble_member_initial(p->sc, p->opts, i, &sc.initial);
+		bs_result r;
+		bs_error err;
+		int rc = bs_run(&sc, &rh, &r, &err);
+		pthread_mutex_lock(&p->lock);
+		if (rc == BS_OK) {
+			p->out->member[i] = r.metrics;
+			p->out->stats[i] = r.stats;
+			p->cpu += r.cpu_seconds;
+			p->done++;
+			if (p->hooks && p->hooks->progress)
+				p->hooks->progress(p->hooks->user, (double)p->done / n);
+		} else if (rc != BS_ERR_CANCELLED && (p->fail_member < 0 || i < p->fail_member)) {
+			p->fail_member = i;
+			p->fail_err = err;
+			atomic_store(&p->stop, 1);
+		}
+		pthread_mutex_unlock(&p->lock);
+		bs_result_done(&r);
+	}
+	return NULL;
+}
+
+void bs_ensemble_done(bs_ensemble *out)
+{
+	if (!out)
+		return;
+	free(out->member);
+	free(out->stats);
+	free(out->stat);
+	memset(out, 0, sizeof *out);
+}
+
+static double wall_now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int bs_ensemble_run(const bs_scenario *sc, const bs_ensemble_opts *opts,
+		    const bs_run_hooks *hooks, bs_ensemble *out, bs_error *err)
+{
+	double t0 = wall_now();
+	memset(out, 0, sizeof *out);
+	bs_error_clear(err);
+	if (opts->members < 1 || opts->members > BS_ENSEMBLE_MAX_MEMBERS)
+		return bs_error_set(err, BS_ERR_RANGE, "ensemble",
+				    "--ensemble %d is outside 1 to %d members", opts->members,
+				    BS_ENSEMBLE_MAX_MEMBERS);
+	if (!(opts->perturbation >= 0 && opts->perturbation <= 1e-2))
+		return bs_error_set(err, BS_ERR_RANGE, "perturbation",
+				    "--perturbation %g is outside 0 to 0.01", opts->perturbation);
+	int rc = bs_scenario_validate(sc, err);
+	if (rc)
+		return rc;
+
+	int n = opts->members;
+	out->opts = *opts;
+	out->members = n;
+	out->defs = bs_metric_defs(&out->n_metrics);
+	out->member = calloc((size_t)n, sizeof *out->member);
+	out->stats = calloc((size_t)n, sizeof *out->stats);
+	out->stat = calloc(out->n_metrics, sizeof *out->stat);
+	double *vals = malloc((size_t)n * sizeof *vals);
+	if (!out->member || !out->stats || !out->stat || !vals) {
+		free(vals);
+		bs_ensemble_done(out);
+		return bs_error_set(err, BS_ERR_NOMEM, "", "cannot allocate an ensemble of %d", n);
+	}
+
+	int jobs = opts->jobs > 0 ? opts->jobs : bs_ensemble_default_jobs();
+	if (jobs > n)
+		jobs = n;
+	out->opts.jobs = jobs;
+
+	pool p = { .sc = sc, .opts = opts, .hooks = hooks, .out = out, .fail_member = -1 };
+	atomic_init(&p.next, 0);
+	atomic_init(&p.stop, 0);
+	pthread_mutex_init(&p.lock, NULL);
+	pthread_t *tid = jobs > 1 ? calloc((size_t)jobs - 1, sizeof *tid) : NULL;
+	int started = 0;
+	for (int j = 0; tid && j < jobs - 1; j++) {
+		if (pthread_create(&tid[j], NULL, worker, &p) != 0)
+			break;  /* run with the threads we have; results do not change */
+		started++;
+	}
+	worker(&p);
+	for (int j = 0; j < started; j++)
+		pthread_join(tid[j], NULL);
+	free(tid);
+	pthread_mutex_destroy(&p.lock);
+
+	if (p.fail_member >= 0) {
+		rc = bs_error_set(err, p.fail_err.status, p.fail_err.key, "ensemble member %d: %s",
+				  p.fail_member, p.fail_err.msg);
+	} else if (p.done < n) {
+		rc = bs_error_set(err, BS_ERR_CANCELLED, "", "the ensemble was cancelled after "
+				  "%d of %d members", p.done, n);
+	}
+	if (rc) {
+		free(vals);
+		bs_ensemble_done(out);
+		return rc;
+	}
+
+	for (size_t k = 0; k < out->n_metrics; k++) {
+		const bs_metric_def *d = &out->defs[k];
+		for (int i = 0; i < n; i++)
+			vals[i] = d->get(&out->member[i]);
+		int verdict;
+		double th = bs_ensemble_threshold(d->key, &verdict);
+		bs_ensemble_summarise(vals, (size_t)n, th, &out->stat[k]);
+		out->stat[k].verdict = verdict;
+		if (verdict && out->stat[k].sensitive)
+			out->sensitive = 1;
+	}
+	free(vals);
+	out->cpu_seconds = p.cpu;
+	out->wall_seconds = wall_now() - t0;
+	return BS_OK;
+}
