@@ -86,7 +86,7 @@ void bs_report_metrics(FILE *fp, const bs_result *r, const bs_reference *ref, in
 		else
 			snprintf(label, sizeof label, "%s", m->label);
 		const char *unit = bs_display_unit(m->display_unit, utf8);
-		fprintf(fp, "  %-28s %14.6g %-6s", label, v, unit);
+		fprintf(fp, "  %-28s %14.6g %s%*s", label, v, unit, 6 - bs_display_width(unit), "");
 		if (with_ref && i < 64 && isfinite(ref->value[i])) {
 			double pv = ref->value[i] * m->display_scale;
 			fprintf(fp, " %14.6g %+8.2f%%", pv, 100 * (v - pv) / fabs(pv));

@@ -66,8 +66,10 @@ static double harris_exact(double rx, double ry, double e_prime, double *kappa)
 		ratio = 1 / ratio;
 	double a_curv = 1 / (2 * fmax(rx, ry));
 	double estar = e_prime / 2;
-	if (ratio < 1 + 1e-12) { /* circular contact, the limit e -> 0 */
-		double rr = fmax(rx, ry);
+	if (ratio < 1 + 1e-6) {
+		/* Circular contact, the limit e -> 0, where the elliptic
+		 * formula cancels catastrophically; R = sqrt(Rx Ry). */
+		double rr = sqrt(rx * ry);
 		double radius = cbrt(3 * rr / (4 * estar));
 		double delta = radius * radius / rr;
 		*kappa = 1;

@@ -42,7 +42,7 @@ static const bs_metric_def table[] = {
 	ROW(disp_line, "y spectrum at VCF", "m", "um", 1e6, 1),
 	ROW(env_line, "envelope of y'' at VCF", "m/s^2", "m/s^2", 1, 1),
 	ROW(env_peak, "largest envelope line", "m/s^2", "m/s^2", 1, 0),
-	ROW(env_peak_frequency, "at frequency", "Hz", "Hz", 1, 0),
+	ROW(env_peak_frequency, "frequency of that line", "Hz", "Hz", 1, 0),
 	ROW(line_frequency, "VCF bin", "Hz", "Hz", 1, 0),
 };
 #undef ROW

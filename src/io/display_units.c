@@ -26,3 +26,11 @@ const char *bs_display_unit(const char *ascii_unit, int utf8)
 			return map[i][1];
 	return ascii_unit;
 }
+
+int bs_display_width(const char *s)
+{
+	int w = 0;
+	for (const unsigned char *p = (const unsigned char *)s; *p; p++)
+		w += (*p & 0xc0) != 0x80; /* count lead bytes, not continuations */
+	return w;
+}

@@ -11,4 +11,7 @@ int bs_locale_is_utf8(void);
 /* The unit to print for an ASCII unit from the tables; static storage. */
 const char *bs_display_unit(const char *ascii_unit, int utf8);
 
+/* Columns a UTF-8 string takes on a terminal (all our symbols are narrow). */
+int bs_display_width(const char *s);
+
 #endif /* BS_DISPLAY_UNITS_H */

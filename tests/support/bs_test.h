@@ -1,0 +1,37 @@
+/*
+ * bs_test.h - what the cmocka tests share: the cmocka includes in the order
+ * it needs, relative-tolerance assertions, and scenario shortcuts.
+ */
+#ifndef BS_TEST_H
+#define BS_TEST_H
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include "bearingsim/bearingsim.h"
+
+/* Fail unless |actual - expected| <= rel * |expected|, printing both. */
+#define assert_rel(actual, expected, rel) \
+	bs_test_assert_rel((actual), (expected), (rel), #actual, __FILE__, __LINE__)
+/* Fail unless |actual - expected| <= abs. */
+#define assert_near(actual, expected, abs) \
+	bs_test_assert_near((actual), (expected), (abs), #actual, __FILE__, __LINE__)
+
+void bs_test_assert_rel(double actual, double expected, double rel, const char *what,
+			const char *file, int line);
+void bs_test_assert_near(double actual, double expected, double abs, const char *what,
+			 const char *file, int line);
+
+/* The default scenario with each "key=value" of the NULL-terminated list applied. */
+void bs_test_scenario(bs_scenario *sc, ...);
+
+/* Run sc or fail the test with the error message; caller frees r. */
+void bs_test_run(const bs_scenario *sc, bs_result *r);
+
+/* Path below the source tree ($BS_SRCDIR, or "." when unset); static buffer. */
+const char *bs_test_src_path(const char *relative);
+
+#endif /* BS_TEST_H */

@@ -1,0 +1,215 @@
+/*
+ * test_spectrum.c - amplitude and envelope spectra against signals whose
+ * spectrum is known: sines on and between bins, DC and Nyquist, Parseval,
+ * and amplitude-modulated carriers whose envelope is known; the FIR taps
+ * against scipy.signal.firwin (= MATLAB fir1).
+ */
+#include "bs_test.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+enum { N = 35000 };
+static const double FS = 1e5; /* 2.857 Hz bins, as the paper */
+
+static double *signal(void)
+{
+	double *x = malloc(N * sizeof *x);
+	assert_non_null(x);
+	return x;
+}
+
+static void sine_on_a_bin_reads_its_amplitude(void **state)
+{
+	(void)state;
+	double *x = signal();
+	double f = 36 * FS / N; /* 102.857 Hz, the ORDF bin */
+	for (int k = 0; k < N; k++)
+		x[k] = 2.385 * sin(2 * M_PI * f * k / FS + 0.3);
+	bs_fft_ws *ws = bs_fft_ws_new(N, NULL);
+	assert_non_null(ws);
+	bs_spectrum sp = { 0 };
+	assert_int_equal(bs_amplitude_spectrum(ws, x, FS, BS_SCALING_SINGLE_SIDED, &sp), BS_OK);
+	assert_int_equal(sp.n, N / 2 + 1);
+	assert_rel(sp.df, FS / N, 1e-15);
+	double bin;
+	assert_rel(bs_spectrum_line(&sp, 102.99, &bin), 2.385, 1e-10);
+	assert_rel(bin, f, 1e-12);
+	assert_true(sp.amp[35] < 1e-10 && sp.amp[37] < 1e-10);
+	assert_int_equal(bs_amplitude_spectrum(ws, x, FS, BS_SCALING_PAPER, &sp), BS_OK);
+	assert_rel(sp.amp[36], 2.385 / 2, 1e-10);
+	assert_true(isnan(bs_spectrum_line(&sp, 60000, NULL)));
+	bs_spectrum_done(&sp);
+	bs_fft_ws_free(ws);
+	free(x);
+}
+
+static void sine_between_bins_scallops(void **state)
+{
+	(void)state;
+	double *x = signal();
+	double f = 36.5 * FS / N;
+	for (int k = 0; k < N; k++)
+		x[k] = 1.7 * cos(2 * M_PI * f * k / FS);
+	bs_fft_ws *ws = bs_fft_ws_new(N, NULL);
+	bs_spectrum sp = { 0 };
+	bs_amplitude_spectrum(ws, x, FS, BS_SCALING_SINGLE_SIDED, &sp);
+	/* Rectangular window, half a bin off: about 2/pi of the amplitude
+	 * (the mirror image at -f adds 0.7 %); exactly the direct DFT. */
+	assert_rel(sp.amp[36], 1.7 * 2 / M_PI, 1e-2);
+	for (int bin = 35; bin <= 38; bin++) {
+		double re = 0, im = 0;
+		for (int k = 0; k < N; k++) {
+			double ph = -2 * M_PI * fmod((double)bin * k / N, 1.0);
+			re += x[k] * cos(ph);
+			im += x[k] * sin(ph);
+		}
+		assert_rel(sp.amp[bin], 2 * sqrt(re * re + im * im) / N, 1e-9);
+	}
+	bs_spectrum_done(&sp);
+	bs_fft_ws_free(ws);
+	free(x);
+}
+
+static void dc_nyquist_and_parseval(void **state)
+{
+	(void)state;
+	double *x = signal();
+	for (int k = 0; k < N; k++)
+		x[k] = 0.75 + 0.25 * (k % 2 ? -1 : 1);
+	bs_fft_ws *ws = bs_fft_ws_new(N, NULL);
+	bs_spectrum sp = { 0 };
+	bs_amplitude_spectrum(ws, x, FS, BS_SCALING_SINGLE_SIDED, &sp);
+	assert_rel(sp.amp[0], 0.75, 1e-12);
+	assert_rel(sp.amp[N / 2], 0.25, 1e-12);
+
+	unsigned long long lcg = 12345; /* deterministic broadband noise */
+	double power = 0;
+	for (int k = 0; k < N; k++) {
+		lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
+		x[k] = (double)(lcg >> 11) / 9007199254740992.0 - 0.3;
+		power += x[k] * x[k] / N;
+	}
+	bs_amplitude_spectrum(ws, x, FS, BS_SCALING_SINGLE_SIDED, &sp);
+	double sum = sp.amp[0] * sp.amp[0] + sp.amp[N / 2] * sp.amp[N / 2];
+	for (size_t k = 1; k < N / 2; k++)
+		sum += sp.amp[k] * sp.amp[k] / 2;
+	assert_rel(sum, power, 1e-12);
+	bs_spectrum_done(&sp);
+	bs_fft_ws_free(ws);
+	free(x);
+}
+
+static void odd_length_has_no_nyquist_bin(void **state)
+{
+	(void)state;
+	enum { M = 1001 };
+	double x[M];
+	for (int k = 0; k < M; k++)
+		x[k] = 0.5 * cos(2 * M_PI * 500.0 * k / M);
+	bs_fft_ws *ws = bs_fft_ws_new(M, NULL);
+	bs_spectrum sp = { 0 };
+	bs_amplitude_spectrum(ws, x, M, BS_SCALING_SINGLE_SIDED, &sp);
+	assert_int_equal(sp.n, 501);
+	assert_rel(sp.amp[500], 0.5, 1e-10);
+	bs_spectrum_done(&sp);
+	bs_fft_ws_free(ws);
+}
+
+static void fir_matches_scipy_firwin(void **state)
+{
+	(void)state;
+	double h[51], g[11];
+	bs_fir_lowpass(50, 0.125, h); /* scipy.signal.firwin(51, 0.125, window='hamming') */
+	assert_rel(h[0], -3.89292868e-04, 1e-8);
+	assert_near(h[1], 0, 1e-17);
+	assert_rel(h[10], -3.22668786e-03, 1e-8);
+	assert_rel(h[20], 5.35793417e-02, 1e-8);
+	assert_rel(h[25], 1.24837969e-01, 1e-8);
+	assert_rel(h[30], h[20], 1e-14); /* linear phase: symmetric */
+	double sum = 0;
+	for (int i = 0; i < 51; i++)
+		sum += h[i];
+	assert_rel(sum, 1, 1e-14);
+	bs_fir_lowpass(10, 0.3, g); /* firwin(11, 0.3, window='hamming') */
+	assert_rel(g[0], -0.00521554, 1e-6);
+	assert_rel(g[3], 0.10573869, 1e-6);
+	assert_rel(g[5], 0.30722052, 1e-6);
+}
+
+/* x = (1 + m cos(2 pi fm t)) cos(2 pi fc t): the envelope's line at fm is m. */
+static void am_envelope(int method, double fc, double lo, double hi)
+{
+	double *x = signal();
+	double fm = 35 * FS / N, m = 0.3; /* 100 Hz, on a bin */
+	for (int k = 0; k < N; k++) {
+		double t = k / FS;
+		x[k] = 0.02 + (1 + m * cos(2 * M_PI * fm * t)) * cos(2 * M_PI * fc * t);
+	}
+	bs_fft_ws *ws = bs_fft_ws_new(N, NULL);
+	bs_spectrum sp = { 0 };
+	bs_envelope_opts o = { .method = method, .band_low = lo, .band_high = hi };
+	double *env = signal();
+	assert_int_equal(bs_envelope_spectrum(ws, x, FS, &o, &sp, env, NULL), BS_OK);
+	assert_rel(bs_spectrum_line(&sp, fm, NULL), m, 1e-2);
+	assert_true(bs_spectrum_line(&sp, 2 * fm, NULL) < 2e-3);
+	assert_true(bs_spectrum_line(&sp, 3 * fm, NULL) < 2e-3);
+	assert_true(sp.amp[0] < 1e-12); /* the envelope's mean is removed */
+	/* Away from the filter's start-up at the ends, the envelope is 1 + m cos. */
+	for (int k = 1000; k < N - 1000; k += 997)
+		assert_near(env[k], 1 + m * cos(2 * M_PI * fm * k / FS), 2e-3);
+	bs_spectrum_done(&sp);
+	bs_fft_ws_free(ws);
+	free(env);
+	free(x);
+}
+
+static void envelope_demod_of_am(void **state)
+{
+	(void)state;
+	am_envelope(BS_ENVELOPE_DEMOD, 31250, 0, 0); /* default band 25-37.5 kHz */
+}
+
+static void envelope_hilbert_of_am(void **state)
+{
+	(void)state;
+	am_envelope(BS_ENVELOPE_HILBERT, 10000, 0, 0);
+	am_envelope(BS_ENVELOPE_HILBERT_BAND, 10000, 8000, 12000);
+	am_envelope(BS_ENVELOPE_DEMOD, 10000, 8000, 12000);
+}
+
+/* The band-pass is real: a carrier outside the band leaves no envelope. */
+static void envelope_band_rejects_out_of_band(void **state)
+{
+	(void)state;
+	double *x = signal();
+	for (int k = 0; k < N; k++)
+		x[k] = (1 + 0.3 * cos(2 * M_PI * 100 * k / FS)) * cos(2 * M_PI * 5000 * k / FS);
+	bs_fft_ws *ws = bs_fft_ws_new(N, NULL);
+	bs_spectrum sp = { 0 };
+	bs_envelope_opts o = { .method = BS_ENVELOPE_DEMOD };
+	assert_int_equal(bs_envelope_spectrum(ws, x, FS, &o, &sp, NULL, NULL), BS_OK);
+	assert_true(bs_spectrum_line(&sp, 100, NULL) < 1e-3);
+	bs_error err;
+	o.band_low = 30000;
+	o.band_high = 60000;
+	assert_int_equal(bs_envelope_spectrum(ws, x, FS, &o, &sp, NULL, &err), BS_ERR_RANGE);
+	bs_spectrum_done(&sp);
+	bs_fft_ws_free(ws);
+	free(x);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(sine_on_a_bin_reads_its_amplitude),
+		cmocka_unit_test(sine_between_bins_scallops),
+		cmocka_unit_test(dc_nyquist_and_parseval),
+		cmocka_unit_test(odd_length_has_no_nyquist_bin),
+		cmocka_unit_test(fir_matches_scipy_firwin),
+		cmocka_unit_test(envelope_demod_of_am),
+		cmocka_unit_test(envelope_hilbert_of_am),
+		cmocka_unit_test(envelope_band_rejects_out_of_band),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
