@@ -1,0 +1,257 @@
+/* panels.c - orbit, waveform and spectrum panels of runs (see panels.h). */
+#include "plot/panels.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "plot/series.h"
+
+#define UM 1e6 /* metres to micrometres */
+
+char *bs_case_title(const bs_scenario *sc, int with_speed, char *buf, size_t size)
+{
+	char speed[48] = "";
+	if (with_speed)
+		snprintf(speed, sizeof speed, ", %g r/min", sc->speed.shaft_rpm);
+	switch (sc->defect.shape) {
+	case BS_DEFECT_RECTANGULAR:
+		snprintf(buf, size, "Rectangular defect, Ld = %.4g mm%s", sc->defect.length * 1e3, speed);
+		break;
+	case BS_DEFECT_HALFSINE:
+		snprintf(buf, size, "Half-sine defect, Ld = %.4g mm%s", sc->defect.length * 1e3, speed);
+		break;
+	default:
+		snprintf(buf, size, "Normal bearing%s", speed);
+		break;
+	}
+	return buf;
+}
+
+static const char *run_label(const bs_result *const *runs, const char *const *labels,
+			     size_t i, char *buf, size_t size)
+{
+	if (labels && labels[i])
+		return labels[i];
+	return bs_case_title(&runs[i]->scenario, 0, buf, size);
+}
+
+static bs_line run_line(const bs_fig *f, size_t i, size_t n)
+{
+	bs_line l = bs_line_series(&f->st, (int)i);
+	/* One run: a solid line in the first colour, whatever the theme's dashes. */
+	if (n == 1)
+		l.ndash = 0;
+	return l;
+}
+
+static void legend(const bs_fig *f, const bs_axes *ax, const bs_result *const *runs,
+		   const char *const *labels, size_t n, int corner)
+{
+	if (n < 2)
+		return;
+	bs_legend_item items[BS_THEME_SERIES_MAX];
+	char names[BS_THEME_SERIES_MAX][96];
+	size_t m = n < BS_THEME_SERIES_MAX ? n : BS_THEME_SERIES_MAX;
+	for (size_t i = 0; i < m; i++) {
+		memset(&items[i], 0, sizeof items[i]);
+		items[i].label = run_label(runs, labels, i, names[i], sizeof names[i]);
+		items[i].line = run_line(f, i, n);
+	}
+	bs_plot_legend(ax, items, m, corner);
+}
+
+/* Use the short label when the long one would not fit along the y axis. */
+static void fit_ylabel(bs_axes *ax, const char *shorter)
+{
+	const bs_style *st = ax->st;
+	if (bs_text_width(ax->cr, st, st->font_label, 0, ax->y.label, NULL) > ax->h + 8)
+		snprintf(ax->y.label, sizeof ax->y.label, "%s", shorter);
+}
+
+void bs_panel_orbit(bs_fig *f, double x, double y, double w, double h,
+		    const bs_result *const *runs, const char *const *labels, size_t n,
+		    const char *title)
+{
+	double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+	for (size_t i = 0; i < n; i++) {
+		double a, b;
+		bs_range_of(runs[i]->trace.x, runs[i]->trace.n, 0, &a, &b);
+		xlo = fmin(xlo, a);
+		xhi = fmax(xhi, b);
+		bs_range_of(runs[i]->trace.y, runs[i]->trace.n, 0, &a, &b);
+		ylo = fmin(ylo, a);
+		yhi = fmax(yhi, b);
+	}
+	double px = (xhi - xlo) * 0.05, py = (yhi - ylo) * 0.05;
+	bs_axes ax;
+	bs_axes_init(&ax, f->cr, &f->st, x, y, w, h);
+	bs_axes_set_x(&ax, (xlo - px) * UM, (xhi + px) * UM, "Displacement x (\u00b5m)");
+	bs_axes_set_y(&ax, (ylo - py) * UM, (yhi + py) * UM, "Displacement y (\u00b5m)");
+	bs_axes_set_title(&ax, title);
+	bs_axes_layout(&ax);
+	fit_ylabel(&ax, "y (\u00b5m)");
+	bs_axes_draw_grid(&ax);
+	for (size_t i = 0; i < n; i++) {
+		bs_line l = run_line(f, i, n);
+		bs_plot_xy(&ax, runs[i]->trace.x, runs[i]->trace.y, runs[i]->trace.n, UM, UM, &l);
+	}
+	bs_axes_draw_frame(&ax);
+	legend(f, &ax, runs, labels, n, BS_CORNER_NE);
+}
+
+/* Sample range [k0, k1] of trace tr inside [t0, t1]. */
+static void span_samples(const bs_trace *tr, double t0, double t1, size_t *k0, size_t *k1)
+{
+	double a = ceil((t0 - tr->t0) * tr->fs - 1e-9), b = floor((t1 - tr->t0) * tr->fs + 1e-9);
+	a = a < 0 ? 0 : a;
+	b = b > (double)(tr->n - 1) ? (double)(tr->n - 1) : b;
+	*k0 = (size_t)a;
+	*k1 = b < a ? (size_t)a : (size_t)b;
+}
+
+void bs_panel_waveforms(bs_fig *f, double x, double y, double w, double h,
+			const bs_result *const *runs, const char *const *labels, size_t n,
+			const char *title)
+{
+	const bs_trace *tr0 = &runs[0]->trace;
+	const bs_plot_prefs *pp = &runs[0]->scenario.plot;
+	/* The window is [t0, t0 + n / fs): its end is a round number (0.7 s). */
+	double wstart = tr0->t0, wend = tr0->t0 + (double)tr0->n / tr0->fs;
+	double t0 = fmax(pp->waveform_start, wstart), t1 = fmin(pp->waveform_end, wend);
+	if (!(t1 > t0)) {
+		t0 = wstart;
+		t1 = wend;
+	}
+	double ylo = INFINITY, yhi = -INFINITY, alo = INFINITY, ahi = -INFINITY;
+	for (size_t i = 0; i < n; i++) {
+		const bs_trace *tr = &runs[i]->trace;
+		if (tr->n == 0)
+			continue;
+		size_t k0, k1;
+		span_samples(tr, t0, t1, &k0, &k1);
+		double a, b;
+		bs_range_of(tr->y + k0, k1 - k0 + 1, 0, &a, &b);
+		ylo = fmin(ylo, a);
+		yhi = fmax(yhi, b);
+		bs_range_of(tr->ay + k0, k1 - k0 + 1, 0, &a, &b);
+		alo = fmin(alo, a);
+		ahi = fmax(ahi, b);
+	}
+	double py = (yhi - ylo) * 0.06, pa = (ahi - alo) * 0.06;
+
+	double htop = h * 0.47;
+	bs_axes top, bot;
+	bs_axes_init(&top, f->cr, &f->st, x, y, w, htop);
+	bs_axes_init(&bot, f->cr, &f->st, x, y + htop, w, h - htop);
+	top.x.no_tick_labels = 1;
+	bs_axes_set_x(&top, t0, t1, NULL);
+	bs_axes_set_x(&bot, t0, t1, "Time (s)");
+	bs_axes_set_y(&top, (ylo - py) * UM, (yhi + py) * UM, "Displacement y (\u00b5m)");
+	bs_axes_set_y(&bot, alo - pa, ahi + pa, "Acceleration \u00ff (m/s\u00b2)");
+	bs_axes_set_title(&top, title);
+	bs_axes_layout(&top);
+	bs_axes_layout(&bot);
+	bs_axes *pair[2] = { &top, &bot };
+	bs_axes_align_x(pair, 2);
+	/* The shared time axis: the top panel gets the bottom one's ticks. */
+	top.x.ticks = bot.x.ticks;
+	fit_ylabel(&top, "y (\u00b5m)");
+	fit_ylabel(&bot, "\u00ff (m/s\u00b2)");
+
+	for (int p = 0; p < 2; p++) {
+		bs_axes *ax = pair[p];
+		bs_axes_draw_grid(ax);
+		for (size_t i = 0; i < n; i++) {
+			const bs_trace *tr = &runs[i]->trace;
+			bs_line l = run_line(f, i, n);
+			bs_plot_uniform(ax, tr->t0, 1.0 / tr->fs, p ? tr->ay : tr->y, tr->n,
+					p ? 1.0 : UM, &l);
+		}
+		bs_axes_draw_frame(ax);
+	}
+	legend(f, &top, runs, labels, n, BS_CORNER_NE);
+}
+
+/* Marker families asked for in f->markers, with the line style of each. */
+static void draw_markers(bs_fig *f, bs_axes *ax, const bs_result *r, double fhi)
+{
+	unsigned m = f->markers ? f->markers : BS_MARK_BPFO;
+	if (m & BS_MARK_NONE)
+		return;
+	const bs_fault_freqs *ff = &r->derived.freq;
+	int harm = r->scenario.plot.harmonics > 0 ? r->scenario.plot.harmonics : 1;
+	const bs_theme *th = &f->theme;
+	struct family {
+		unsigned flag;
+		double f0;
+		const char *name;
+		int harmonics;
+		int main;
+	} fam[] = {
+		{ BS_MARK_BPFO, ff->bpfo, r->scenario.defect.shape == BS_DEFECT_NONE ? "VCF" : "BPFO",
+		  harm, 1 },
+		{ BS_MARK_BPFI, ff->bpfi, "BPFI", harm, 0 },
+		{ BS_MARK_BSF, ff->bsf, "BSF", harm, 0 },
+		{ BS_MARK_BSF2, ff->bsf2, "2\u00d7BSF", 1, 0 },
+		{ BS_MARK_FTF, ff->ftf, "FTF", harm, 0 },
+	};
+	static const double main_dash[] = { 3.0, 2.0 }, other_dash[] = { 1.0, 1.5 };
+	for (size_t i = 0; i < sizeof fam / sizeof fam[0]; i++) {
+		if (!(m & fam[i].flag))
+			continue;
+		bs_marker mk[32];
+		size_t nm = bs_markers_for(fam[i].f0, fam[i].name, fam[i].harmonics, fhi, mk, 32);
+		bs_line l = bs_line_solid(fam[i].main ? &th->marker : &th->highlight, 0.75);
+		l.ndash = 2;
+		memcpy(l.dash, fam[i].main ? main_dash : other_dash, sizeof main_dash);
+		bs_plot_markers(ax, mk, nm, &l);
+	}
+}
+
+void bs_panel_spectrum(bs_fig *f, double x, double y, double w, double h,
+		       const bs_result *const *runs, const char *const *labels, size_t n,
+		       int which, const char *title)
+{
+	double fhi = runs[0]->scenario.plot.max_frequency;
+	int env = which == BS_SPECTRUM_ENVELOPE;
+	double scale = env ? 1.0 : UM;
+	double top = 0;
+	for (size_t i = 0; i < n; i++) {
+		const bs_spectrum *sp = env ? &runs[i]->env : &runs[i]->disp;
+		for (size_t k = 1; k < sp->n && (double)k * sp->df <= fhi; k++)
+			if (isfinite(sp->amp[k]))
+				top = fmax(top, sp->amp[k] * scale);
+	}
+	if (!(top > 0))
+		top = 1;
+	if (!(fhi > 0))
+		fhi = 1000;
+
+	const char *ylabel = env ? "Envelope of \u00ff (m/s\u00b2)" :
+		runs[0]->scenario.analysis.scaling == BS_SCALING_PAPER ?
+		"|Y|/N of y (\u00b5m)" : "Amplitude of y (\u00b5m)";
+	unsigned m = f->markers ? f->markers : BS_MARK_BPFO;
+	int rows = (m & BS_MARK_NONE) ? 0 : (m & ~(unsigned)BS_MARK_BPFO) ? 2 : 1;
+
+	bs_axes ax;
+	bs_axes_init(&ax, f->cr, &f->st, x, y, w, h);
+	bs_axes_set_x(&ax, 0, fhi, "Frequency (Hz)");
+	bs_axes_set_y(&ax, 0, top * 1.06, ylabel);
+	bs_axes_set_title(&ax, title);
+	bs_axes_reserve_label_rows(&ax, rows);
+	bs_axes_layout(&ax);
+	fit_ylabel(&ax, env ? "Env. \u00ff (m/s\u00b2)" : "y (\u00b5m)");
+	bs_axes_draw_grid(&ax);
+	draw_markers(f, &ax, runs[0], fhi);
+	for (size_t i = 0; i < n; i++) {
+		const bs_spectrum *sp = env ? &runs[i]->env : &runs[i]->disp;
+		if (sp->n < 2)
+			continue;
+		bs_line l = run_line(f, i, n);
+		/* From bin 1: the mean of y (about -17 µm) would dwarf every line. */
+		bs_plot_uniform(&ax, sp->df, sp->df, sp->amp + 1, sp->n - 1, scale, &l);
+	}
+	bs_axes_draw_frame(&ax);
+	legend(f, &ax, runs, labels, n, BS_CORNER_NE);
+}
