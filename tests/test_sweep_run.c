@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "bearingsim/ensemble.h"
 #include "bearingsim/metric_table.h"
 #include "bearingsim/sweep.h"
 
@@ -263,6 +264,33 @@ static void test_keep_spectra(void **state)
 	bs_sweep_grid_done(&g);
 }
 
+static void test_ensemble_rows(void **state)
+{
+	(void)state;
+	bs_sweep_grid g;
+	bs_scenario base;
+	bs_error err;
+	setup_grid(&g, &base);
+	size_t pts[2] = { 1, 4 };
+	bs_sweep_row a[2], b[2];
+	bs_sweep_opts o = { .jobs = 1, .ensemble = 3 };
+	assert_int_equal(bs_sweep_run(&g, &base, pts, 2, &o, a, &err), BS_OK);
+	o.jobs = 2;
+	assert_int_equal(bs_sweep_run(&g, &base, pts, 2, &o, b, &err), BS_OK);
+	size_t nm;
+	bs_metric_defs(&nm);
+	for (size_t j = 0; j < 2; j++) {
+		assert_rows_equal(&a[j], &b[j]);
+		assert_int_equal(a[j].members, 3);
+		assert_memory_equal(a[j].sensitive, b[j].sensitive, nm * sizeof a[j].sensitive[0]);
+		for (size_t m = 0; m < nm; m++)
+			assert_true(a[j].p05[m] <= a[j].value[m] && a[j].value[m] <= a[j].p95[m]);
+	}
+	o.ensemble = BS_ENSEMBLE_MAX_MEMBERS + 1;
+	assert_int_equal(bs_sweep_run(&g, &base, pts, 2, &o, a, &err), BS_ERR_RANGE);
+	bs_sweep_grid_done(&g);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -272,6 +300,7 @@ int main(void)
 		cmocka_unit_test(test_progress),
 		cmocka_unit_test(test_cancel_keeps_finished_rows),
 		cmocka_unit_test(test_keep_spectra),
+		cmocka_unit_test(test_ensemble_rows),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

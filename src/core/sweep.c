@@ -15,6 +15,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "bearingsim/ensemble.h"
 #include "bearingsim/metric_table.h"
 
 typedef struct pool {
@@ -32,6 +33,7 @@ typedef struct pool {
 	size_t finished;
 	double *fraction;          /* per worker: fraction of its running point */
 	int nworkers;
+	int ensemble_jobs;         /* threads of each ensemble (spare cores) */
 } pool;
 
 typedef struct worker {
@@ -93,38 +95,90 @@ static int keep_env(bs_sweep_row *row, const bs_result *r)
 	return BS_OK;
 }
 
+/* Fill row from a single run. */
+static int point_single(pool *pl, worker *wk, const bs_scenario *sc, bs_sweep_row *row,
+			bs_error *err)
+{
+	bs_run_hooks hooks = { run_progress, wk, pl->o->cancel };
+	bs_result r;
+	int rc = bs_run(sc, &hooks, &r, err);
+	if (rc)
+		return rc;
+	row->members = 1;
+	for (size_t m = 0; m < pl->nmetrics; m++) {
+		double v = pl->metrics[m].get(&r.metrics);
+		row->value[m] = row->p05[m] = row->p95[m] = v;
+	}
+	row->cpu_seconds = r.cpu_seconds;
+	if (pl->o->keep_spectra && keep_env(row, &r))
+		rc = bs_error_set(err, BS_ERR_NOMEM, "", "cannot keep the envelope spectrum");
+	bs_result_done(&r);
+	return rc;
+}
+
+/* Fill row from an ensemble: median, 5-95 % and the sensitive flags. */
+static int point_ensemble(pool *pl, worker *wk, const bs_scenario *sc, bs_sweep_row *row,
+			  bs_error *err)
+{
+	bs_ensemble_opts eo;
+	bs_ensemble_opts_default(&eo);
+	eo.members = pl->o->ensemble;
+	eo.jobs = pl->ensemble_jobs;
+	bs_run_hooks hooks = { run_progress, wk, pl->o->cancel };
+	bs_ensemble ens;
+	int rc = bs_ensemble_run(sc, &eo, &hooks, &ens, err);
+	if (rc)
+		return rc;
+	row->members = ens.members;
+	for (size_t m = 0; m < pl->nmetrics && m < ens.n_metrics; m++) {
+		row->value[m] = ens.stat[m].median;
+		row->p05[m] = ens.stat[m].p05;
+		row->p95[m] = ens.stat[m].p95;
+		row->sensitive[m] = ens.stat[m].sensitive;
+	}
+	row->any_sensitive = ens.sensitive;
+	row->cpu_seconds = ens.cpu_seconds;
+	bs_ensemble_done(&ens);
+	if (!pl->o->keep_spectra)
+		return BS_OK;
+	/* The spectrum shown is the nominal one (member 0, unperturbed). */
+	bs_result r;
+	bs_run_hooks quiet = { NULL, NULL, pl->o->cancel };
+	if ((rc = bs_run(sc, &quiet, &r, err)))
+		return rc;
+	if (keep_env(row, &r))
+		rc = bs_error_set(err, BS_ERR_NOMEM, "", "cannot keep the envelope spectrum");
+	row->cpu_seconds += r.cpu_seconds;
+	bs_result_done(&r);
+	return rc;
+}
+
 static void run_point(pool *pl, worker *wk, size_t j)
 {
 	bs_sweep_row *row = &pl->rows[j];
 	bs_scenario sc = *pl->base;
 	bs_error err;
 	bs_error_clear(&err);
+	bs_derived d;
 	int rc = bs_sweep_grid_apply(pl->g, row->index, &sc, &err);
-	bs_result r;
-	memset(&r, 0, sizeof r);
+	if (!rc)
+		rc = bs_scenario_validate(&sc, &err);
+	if (!rc)
+		rc = bs_derive(&sc, &d, &err);
 	if (!rc) {
-		bs_run_hooks hooks = { run_progress, wk, pl->o->cancel };
-		rc = bs_run(&sc, &hooks, &r, &err);
+		row->dmax = d.dmax;
+		row->bottomed_out = d.bottomed_out;
+		rc = pl->o->ensemble > 1 ? point_ensemble(pl, wk, &sc, row, &err)
+					 : point_single(pl, wk, &sc, row, &err);
 	}
 	row->status = rc;
 	if (rc) {
+		for (size_t m = 0; m < BS_SWEEP_MAX_METRICS; m++)
+			row->value[m] = row->p05[m] = row->p95[m] = NAN;
+		bs_spectrum_done(&row->env);
 		snprintf(row->error, sizeof row->error, "%.250s",
 			 err.msg[0] ? err.msg : bs_strerror(rc));
-		return;
 	}
-	row->members = 1;
-	for (size_t m = 0; m < pl->nmetrics; m++) {
-		double v = pl->metrics[m].get(&r.metrics);
-		row->value[m] = row->p05[m] = row->p95[m] = v;
-	}
-	row->dmax = r.derived.dmax;
-	row->bottomed_out = r.derived.bottomed_out;
-	row->cpu_seconds = r.cpu_seconds;
-	if (pl->o->keep_spectra && keep_env(row, &r)) {
-		row->status = BS_ERR_NOMEM;
-		snprintf(row->error, sizeof row->error, "cannot keep the envelope spectrum");
-	}
-	bs_result_done(&r);
 }
 
 static void *work(void *arg)
@@ -188,9 +242,10 @@ int bs_sweep_run(const bs_sweep_grid *g, const bs_scenario *base, const size_t *
 		if (points[j] >= size)
 			return bs_error_set(err, BS_ERR_INVALID, "",
 					    "point %zu is outside the grid of %zu", points[j], size);
-	if (pl.o->ensemble > 1)
-		return bs_error_set(err, BS_ERR_INVALID, "ensemble",
-				    "ensembles are not available in this build");
+	if (pl.o->ensemble > BS_ENSEMBLE_MAX_MEMBERS)
+		return bs_error_set(err, BS_ERR_RANGE, "ensemble",
+				    "an ensemble has 1 to %d members, not %d",
+				    BS_ENSEMBLE_MAX_MEMBERS, pl.o->ensemble);
 	init_rows(&pl);
 	if (pl.n == 0)
 		return BS_OK;
@@ -199,6 +254,9 @@ int bs_sweep_run(const bs_sweep_grid *g, const bs_scenario *base, const size_t *
 	if ((size_t)jobs > pl.n)
 		jobs = (int)pl.n;
 	pl.nworkers = jobs;
+	/* Fewer points than cores: the spare cores go to the ensembles. */
+	int all = pl.o->jobs > 0 ? pl.o->jobs : bs_sweep_default_jobs();
+	pl.ensemble_jobs = all / jobs > 1 ? all / jobs : 1;
 	pl.fraction = calloc((size_t)jobs, sizeof *pl.fraction);
 	worker *wk = calloc((size_t)jobs, sizeof *wk);
 	pthread_t *tid = calloc((size_t)jobs, sizeof *tid);
