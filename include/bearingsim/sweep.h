@@ -65,7 +65,8 @@ void bs_sweep_grid_done(bs_sweep_grid *g);
  *   BS_ERR_UNKNOWN_KEY the key is not in the table;
  *   BS_ERR_RANGE       a value outside the key's range (the message gives
  *                      the allowed range), STEP <= 0, STOP < START, a range
- *                      of a choice key, a non-integer for an integer key;
+ *                      of a choice key;
+ *   BS_ERR_TYPE        a non-integer for an integer key;
  *   BS_ERR_INVALID     the key is varied twice, a value repeats, more than
  *                      BS_SWEEP_MAX_AXES axes or BS_SWEEP_MAX_POINTS points;
  *   BS_ERR_NOMEM.
@@ -178,8 +179,14 @@ int bs_sweep_default_jobs(void);
  * with bs_sweep_rows_done), including those that never ran.
  * Returns BS_OK when every point ran (a point whose run failed has its own
  * status: the sweep goes on), BS_ERR_CANCELLED when cancel stopped it (the
- * rows with status BS_OK are complete and correct), BS_ERR_NOMEM or
- * BS_ERR_INVALID (bad options, too many metrics) with err set.
+ * rows with status BS_OK are complete and correct), BS_ERR_NOMEM, or
+ * BS_ERR_INVALID / BS_ERR_RANGE for bad arguments (a point outside the
+ * grid, an ensemble above BS_ENSEMBLE_MAX_MEMBERS) before anything runs
+ * and with rows untouched.
+ * With ensemble > 1 each point is a bs_ensemble_run (ensemble.h, default
+ * perturbation and seed): value is the median, p05/p95 the 5-95 % range.
+ * Threads: min(jobs, npoints) workers; cores left over when there are
+ * fewer points than jobs go to each point's ensemble.
  */
 int bs_sweep_run(const bs_sweep_grid *g, const bs_scenario *base, const size_t *points,
 		 size_t npoints, const bs_sweep_opts *opts, bs_sweep_row *rows,
