@@ -12,6 +12,7 @@
 #include "bearingsim/bearingsim.h"
 #include "cli/progress.h"
 #include "cli/report.h"
+#include "cli/run_ensemble.h"
 #include "cli/scenario_args.h"
 #include "cli/signals.h"
 #include "cli/trace_csv.h"
@@ -24,6 +25,7 @@ typedef struct run_opts {
 	int json;
 	int quiet;
 	const char *csv;
+	bs_cli_trust trust;   /* --ensemble, --check-convergence (run_ensemble.h) */
 } run_opts;
 
 static void usage(FILE *fp)
@@ -32,6 +34,7 @@ static void usage(FILE *fp)
 	      "Simulate the scenario (the built-in paper case when no FILE is given) and\n"
 	      "print its readouts.\n\n", fp);
 	bs_cli_scenario_usage();
+	bs_cli_trust_usage(fp);
 	fputs("  --json               one JSON object on stdout, SI units\n"
 	      "  --csv FILE           write the analysis window (t, x, y, vx, vy, ax, ay)\n"
 	      "  --quiet              no progress bar\n"
@@ -58,6 +61,9 @@ static int parse(run_opts *o, int argc, char **argv)
 			o->csv = argv[++i];
 		} else if (strncmp(a, "--csv=", 6) == 0) {
 			o->csv = a + 6;
+		} else if ((r = bs_cli_trust_option(&o->trust, argc, argv, &i)) != 0) {
+			if (r < 0)
+				return BS_EXIT_USAGE;
 		} else if (!bs_cli_scenario_file(&o->scenario, argv, i)) {
 			fprintf(stderr, "bearingsim run: unknown or incomplete option \"%s\"\n", a);
 			usage(stderr);
@@ -65,10 +71,10 @@ static int parse(run_opts *o, int argc, char **argv)
 		}
 		i++;
 	}
-	return 0;
+	return bs_cli_trust_check(&o->trust);
 }
 
-static void print_json(const bs_result *r)
+static void print_json(const bs_result *r, const bs_cli_trust *trust)
 {
 	bs_json j;
 	bs_json_init(&j, stdout, 1);
@@ -77,11 +83,13 @@ static void print_json(const bs_result *r)
 	bs_json_scenario(&j, &r->scenario);
 	bs_json_derived(&j, &r->scenario, &r->derived);
 	bs_json_result_body(&j, r);
+	bs_cli_trust_json(&j, trust);
 	bs_json_object_end(&j);
 	bs_json_finish(&j);
 }
 
-static void print_table(const bs_result *r, const bs_reference *ref)
+static void print_table(const bs_result *r, const bs_reference *ref,
+			const bs_cli_trust *trust)
 {
 	int utf8 = bs_locale_is_utf8();
 	bs_report_scenario(stdout, &r->scenario, utf8);
@@ -90,6 +98,7 @@ static void print_table(const bs_result *r, const bs_reference *ref)
 	if (bs_result_warning_count(r))
 		fputc('\n', stdout);
 	bs_report_warnings(stdout, r);
+	bs_cli_trust_print(stdout, trust, utf8);
 }
 
 int bs_exit_status(int status)
@@ -115,6 +124,7 @@ int bs_exit_status(int status)
 int bs_cmd_run(int argc, char **argv)
 {
 	run_opts o = { 0 };
+	bs_cli_trust_init(&o.trust);
 	int rc = parse(&o, argc, argv);
 	if (rc)
 		return rc < 0 ? BS_EXIT_OK : rc;
@@ -147,10 +157,16 @@ int bs_cmd_run(int argc, char **argv)
 		bs_result_done(&r);
 		return bs_exit_status(rc);
 	}
+	if (bs_cli_trust_wanted(&o.trust) &&
+	    (rc = bs_cli_trust_run(&o.trust, &sc, o.quiet || o.json))) {
+		bs_result_done(&r);
+		return rc;
+	}
 	if (o.json)
-		print_json(&r);
+		print_json(&r, &o.trust);
 	else
-		print_table(&r, &ref);
+		print_table(&r, &ref, &o.trust);
+	bs_cli_trust_done(&o.trust);
 	bs_result_done(&r);
 	return fflush(stdout) == 0 ? BS_EXIT_OK : BS_EXIT_FAIL;
 }

@@ -1,0 +1,362 @@
+/*
+ * run_ensemble.c - `bearingsim run --ensemble / --check-convergence`:
+ * options, runs with progress and cancel, tables and JSON (run_ensemble.h).
+ */
+#include "cli/run_ensemble.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/commands.h"
+#include "cli/progress.h"
+#include "cli/signals.h"
+#include "io/display_units.h"
+
+/* Fewer members than this give a rough 5-95 % range (the 5 % point is
+ * interpolated between the two smallest of 20). */
+#define FEW_MEMBERS 20
+
+void bs_cli_trust_init(bs_cli_trust *t)
+{
+	memset(t, 0, sizeof *t);
+	t->perturbation = BS_ENSEMBLE_DEFAULT_PERTURBATION;
+}
+
+/* "--name VALUE" or "--name=VALUE": 1 taken, 0 not this option, -1 missing. */
+static int opt_value(const char *name, const char *alias, int argc, char **argv, int *i,
+		     const char **v)
+{
+	const char *a = argv[*i];
+	size_t len = strlen(name);
+	if (alias && strcmp(a, alias) == 0) {
+		len = strlen(alias);
+		name = alias;
+	} else if (strncmp(a, name, len) != 0) {
+		return 0;
+	}
+	if (a[len] == '=') {
+		*v = a + len + 1;
+		return 1;
+	}
+	if (a[len] != '\0')
+		return 0;
+	if (*i + 1 >= argc) {
+		fprintf(stderr, "bearingsim run: %s needs a value\n", name);
+		return -1;
+	}
+	*v = argv[++*i];
+	return 1;
+}
+
+static int parse_int(const char *opt, const char *text, int lo, int hi, int *out)
+{
+	char *end;
+	errno = 0;
+	long v = strtol(text, &end, 10);
+	if (end == text || *end || errno || v < lo || v > hi) {
+		fprintf(stderr, "bearingsim run: %s %s: give a whole number from %d to %d\n", opt,
+			text, lo, hi);
+		return -1;
+	}
+	*out = (int)v;
+	return 0;
+}
+
+int bs_cli_trust_option(bs_cli_trust *t, int argc, char **argv, int *i)
+{
+	const char *a = argv[*i], *v;
+	int r;
+	if (strcmp(a, "--check-convergence") == 0) {
+		t->check_convergence = 1;
+		return 1;
+	}
+	if ((r = opt_value("--ensemble", NULL, argc, argv, i, &v)) != 0)
+		return r < 0 || parse_int("--ensemble", v, 2, BS_ENSEMBLE_MAX_MEMBERS,
+					  &t->members) ? -1 : 1;
+	if ((r = opt_value("--jobs", "-j", argc, argv, i, &v)) != 0)
+		return r < 0 || parse_int("--jobs", v, 1, 1024, &t->jobs) ? -1 : 1;
+	if ((r = opt_value("--perturbation", NULL, argc, argv, i, &v)) != 0) {
+		if (r < 0)
+			return -1;
+		char *end;
+		errno = 0;
+		double x = strtod(v, &end);
+		if (end == v || *end || errno || !(x >= 0 && x <= 1e-2)) {
+			fprintf(stderr, "bearingsim run: --perturbation %s: give a number from 0 "
+				"to 0.01 (relative size of the change to x0, y0)\n", v);
+			return -1;
+		}
+		t->perturbation = x;
+		t->perturbation_given = 1;
+		return 1;
+	}
+	return 0;
+}
+
+int bs_cli_trust_check(const bs_cli_trust *t)
+{
+	if (t->perturbation_given && !t->members) {
+		fprintf(stderr, "bearingsim run: --perturbation needs --ensemble N\n");
+		return BS_EXIT_USAGE;
+	}
+	return 0;
+}
+
+void bs_cli_trust_usage(FILE *fp)
+{
+	fputs("  --ensemble N         also run N members from initial states perturbed by\n"
+	      "                       --perturbation (relative, default 1e-10); report the\n"
+	      "                       median and 5-95 % range of every metric and whether\n"
+	      "                       the case is sensitive (chaotic); N >= 20 recommended\n"
+	      "  --perturbation X     relative size of the perturbation of x0, y0\n"
+	      "  --jobs N, -j N       ensemble threads (default: all cores); results do\n"
+	      "                       not depend on it\n"
+	      "  --check-convergence  run again refined (dp54: rtol and atol_m / 100;\n"
+	      "                       rk4*: step / 2) and report each metric's change\n", fp);
+}
+
+int bs_cli_trust_wanted(const bs_cli_trust *t)
+{
+	return t->members > 0 || t->check_convergence;
+}
+
+int bs_cli_trust_run(bs_cli_trust *t, const bs_scenario *sc, int quiet)
+{
+	bs_error err;
+	int rc;
+	bs_signals_install();
+	if (t->members) {
+		bs_ensemble_opts o;
+		bs_ensemble_opts_default(&o);
+		o.members = t->members;
+		o.perturbation = t->perturbation;
+		o.jobs = t->jobs;
+		bs_progress bar;
+		bs_progress_init(&bar, "ensemble", quiet);
+		bs_run_hooks h = { bs_progress_hook, &bar, &bs_interrupted };
+		rc = bs_ensemble_run(sc, &o, &h, &t->ensemble, &err);
+		bs_progress_done(&bar);
+		if (rc) {
+			fprintf(stderr, "bearingsim: %s\n", err.msg[0] ? err.msg : bs_strerror(rc));
+			return bs_exit_status(rc);
+		}
+		t->have_ensemble = 1;
+	}
+	if (t->check_convergence) {
+		bs_progress bar;
+		bs_progress_init(&bar, "convergence check", quiet);
+		bs_run_hooks h = { bs_progress_hook, &bar, &bs_interrupted };
+		rc = bs_convergence_run(sc, 0, &h, &t->convergence, &err);
+		bs_progress_done(&bar);
+		if (rc) {
+			fprintf(stderr, "bearingsim: --check-convergence: %s\n",
+				err.msg[0] ? err.msg : bs_strerror(rc));
+			return bs_exit_status(rc);
+		}
+		t->have_convergence = 1;
+	}
+	return 0;
+}
+
+static void print_value(FILE *fp, double v)
+{
+	if (!isfinite(v))
+		fprintf(fp, " %11s", "-");
+	else
+		fprintf(fp, " %11.5g", v);
+}
+
+static void print_percent(FILE *fp, double r)
+{
+	if (!isfinite(r))
+		fprintf(fp, " %9s", "inf");
+	else if (r == 0)
+		fprintf(fp, " %9s", "0");
+	else if (r < 1e-4)
+		fprintf(fp, " %9.1e", r);
+	else
+		fprintf(fp, " %8.3g%%", 100 * r);
+}
+
+static void pad_unit(FILE *fp, const char *unit, int utf8)
+{
+	const char *u = bs_display_unit(unit, utf8);
+	fprintf(fp, " %s", u);
+	for (int w = bs_display_width(u); w < 6; w++)
+		fputc(' ', fp);
+}
+
+static void print_ensemble(FILE *fp, const bs_ensemble *e, int utf8)
+{
+	fprintf(fp, "\nEnsemble  %d members, x0 and y0 perturbed by up to %g (relative), "
+		"%d threads, %.2f s\n", e->members, e->opts.perturbation, e->opts.jobs,
+		e->wall_seconds);
+	fprintf(fp, "  %-24s %-6s %11s %11s %11s %9s\n", "metric", "unit", "median", "5 %",
+		"95 %", "spread");
+	for (size_t k = 0; k < e->n_metrics; k++) {
+		const bs_metric_def *d = &e->defs[k];
+		const bs_ensemble_stat *s = &e->stat[k];
+		fprintf(fp, "  %-24s", d->label);
+		pad_unit(fp, d->display_unit, utf8);
+		print_value(fp, s->median * d->display_scale);
+		print_value(fp, s->p05 * d->display_scale);
+		print_value(fp, s->p95 * d->display_scale);
+		print_percent(fp, s->spread);
+		if (s->sensitive && s->verdict)
+			fprintf(fp, "  sensitive (> %g %%)", 100 * s->threshold);
+		fputc('\n', fp);
+	}
+	if (e->sensitive)
+		fprintf(fp, "Verdict: SENSITIVE. Runs that differ by %g in the initial state\n"
+			"  give visibly different numbers: the response is chaotic, or still in a\n"
+			"  chaotic transient, over this window. A single run is one sample: quote\n"
+			"  the median and the 5-95 %% range, and trust most the metrics not marked\n"
+			"  sensitive.\n", e->opts.perturbation);
+	else
+		fprintf(fp, "Verdict: not sensitive. All %d members agree within the thresholds\n"
+			"  (1 %%; 5 %% for crest factor and kurtosis): the numbers do not depend on\n"
+			"  the initial state. Whether they depend on the step or the tolerance is\n"
+			"  what --check-convergence tells.\n", e->members);
+	if (e->members < FEW_MEMBERS)
+		fprintf(fp, "Note: with %d members the 5-95 %% range is rough; use "
+			"--ensemble %d or more.\n", e->members, FEW_MEMBERS);
+}
+
+static void describe_solver(FILE *fp, const bs_scenario *sc)
+{
+	if (sc->solver.method == BS_METHOD_DP54)
+		fprintf(fp, "dp54 rtol %g, atol_m %g", sc->solver.rtol, sc->solver.atol);
+	else
+		fprintf(fp, "%s step %g s", bs_method_name(sc->solver.method), sc->solver.step);
+}
+
+static void print_convergence(FILE *fp, const bs_convergence *c, int utf8)
+{
+	fprintf(fp, "\nConvergence  ");
+	describe_solver(fp, &c->coarse_sc);
+	fprintf(fp, "  ->  ");
+	describe_solver(fp, &c->fine_sc);
+	fprintf(fp, "\n  %-24s %-6s %11s %11s %9s\n", "metric", "unit", "as run", "refined",
+		"change");
+	for (size_t k = 0; k < c->n_metrics; k++) {
+		const bs_metric_def *d = &c->defs[k];
+		const bs_convergence_metric *m = &c->metric[k];
+		fprintf(fp, "  %-24s", d->label);
+		pad_unit(fp, d->display_unit, utf8);
+		print_value(fp, m->coarse * d->display_scale);
+		print_value(fp, m->fine * d->display_scale);
+		print_percent(fp, m->relative_change);
+		if (m->verdict && !m->converged)
+			fprintf(fp, "  not converged");
+		fputc('\n', fp);
+	}
+	if (c->converged)
+		fprintf(fp, "Verdict: converged. Refining changes no metric by more than %g %%.\n",
+			100 * c->threshold);
+	else
+		fprintf(fp, "Verdict: NOT converged. Refining changes some metrics by more than\n"
+			"  %g %%: tighten solver.rtol and solver.atol_m (dp54) or shorten\n"
+			"  solver.step_s and check again. If the change stays large at every\n"
+			"  setting the case is chaotic, and --ensemble gives the honest answer.\n",
+			100 * c->threshold);
+	fprintf(fp, "Solver   %ld -> %ld steps, %.2f s CPU for both\n", c->coarse_stats.steps,
+		c->fine_stats.steps, c->cpu_seconds);
+}
+
+void bs_cli_trust_print(FILE *fp, const bs_cli_trust *t, int utf8)
+{
+	if (t->have_ensemble)
+		print_ensemble(fp, &t->ensemble, utf8);
+	if (t->have_convergence)
+		print_convergence(fp, &t->convergence, utf8);
+}
+
+static void json_solver(bs_json *j, const char *key, const bs_scenario *sc)
+{
+	bs_json_object_begin(j, key);
+	bs_json_string(j, "method", bs_method_name(sc->solver.method));
+	bs_json_number(j, "rtol", sc->solver.rtol);
+	bs_json_number(j, "atol_m", sc->solver.atol);
+	bs_json_number(j, "step_s", sc->solver.step);
+	bs_json_object_end(j);
+}
+
+static void json_stats(bs_json *j, const char *key, const bs_solver_stats *st)
+{
+	bs_json_object_begin(j, key);
+	bs_json_int(j, "steps", st->steps);
+	bs_json_int(j, "rejected", st->rejected);
+	bs_json_int(j, "evaluations", st->evaluations);
+	bs_json_int(j, "edges", st->edges);
+	bs_json_number(j, "step_min", st->step_min);
+	bs_json_number(j, "step_max", st->step_max);
+	bs_json_object_end(j);
+}
+
+void bs_cli_trust_json(bs_json *j, const bs_cli_trust *t)
+{
+	if (t->have_ensemble) {
+		const bs_ensemble *e = &t->ensemble;
+		bs_json_object_begin(j, "ensemble");
+		bs_json_int(j, "members", e->members);
+		bs_json_number(j, "perturbation", e->opts.perturbation);
+		bs_json_int(j, "seed", (long long)e->opts.seed);
+		bs_json_int(j, "jobs", e->opts.jobs);
+		bs_json_number(j, "wall_seconds", e->wall_seconds);
+		bs_json_bool(j, "sensitive", e->sensitive);
+		for (size_t k = 0; k < e->n_metrics; k++) {
+			const bs_ensemble_stat *s = &e->stat[k];
+			bs_json_object_begin(j, e->defs[k].key);
+			bs_json_number(j, "median", s->median);
+			bs_json_number(j, "p05", s->p05);
+			bs_json_number(j, "p95", s->p95);
+			bs_json_number(j, "min", s->min);
+			bs_json_number(j, "max", s->max);
+			bs_json_number(j, "spread", s->spread);
+			bs_json_number(j, "threshold", s->threshold);
+			bs_json_bool(j, "sensitive", s->verdict && s->sensitive);
+			bs_json_object_end(j);
+		}
+		bs_json_object_end(j);
+	}
+	if (t->have_convergence) {
+		const bs_convergence *c = &t->convergence;
+		bs_json_object_begin(j, "convergence");
+		json_solver(j, "coarse", &c->coarse_sc);
+		json_solver(j, "fine", &c->fine_sc);
+		json_stats(j, "coarse_stats", &c->coarse_stats);
+		json_stats(j, "fine_stats", &c->fine_stats);
+		bs_json_number(j, "threshold", c->threshold);
+		bs_json_bool(j, "converged", c->converged);
+		for (size_t k = 0; k < c->n_metrics; k++) {
+			const bs_convergence_metric *m = &c->metric[k];
+			bs_json_object_begin(j, c->defs[k].key);
+			bs_json_number(j, "coarse", m->coarse);
+			bs_json_number(j, "fine", m->fine);
+			bs_json_number(j, "relative_change", m->relative_change);
+			bs_json_bool(j, "converged", m->converged);
+			bs_json_object_end(j);
+		}
+		bs_json_object_end(j);
+	}
+}
+
+const char *bs_cli_trust_flag(const bs_cli_trust *t, size_t k)
+{
+	if (t->have_ensemble && k < t->ensemble.n_metrics && t->ensemble.stat[k].verdict &&
+	    t->ensemble.stat[k].sensitive)
+		return "sensitive";
+	if (t->have_convergence && k < t->convergence.n_metrics &&
+	    t->convergence.metric[k].verdict && !t->convergence.metric[k].converged)
+		return "not converged";
+	return NULL;
+}
+
+void bs_cli_trust_done(bs_cli_trust *t)
+{
+	bs_ensemble_done(&t->ensemble);
+	bs_convergence_done(&t->convergence);
+	t->have_ensemble = t->have_convergence = 0;
+}
