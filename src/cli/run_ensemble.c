@@ -153,6 +153,7 @@ int bs_cli_trust_run(bs_cli_trust *t, const bs_scenario *sc, int quiet)
 		if (rc) {
 			fprintf(stderr, "bearingsim: --check-convergence: %s\n",
 				err.msg[0] ? err.msg : bs_strerror(rc));
+			bs_cli_trust_done(t);
 			return bs_exit_status(rc);
 		}
 		t->have_convergence = 1;
