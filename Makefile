@@ -42,7 +42,7 @@ endif
 
 $(B)/config.mk: tools/deps.sh Makefile
 	@mkdir -p $(B)
-	@sh tools/deps.sh $(if $(filter test bench check,$(MAKECMDGOALS)),test,build)
+	@sh tools/deps.sh $(if $(filter test unit e2e bench,$(MAKECMDGOALS)),test,build)
 	@{ echo "PKG_CFLAGS := $$(pkg-config --cflags $(PKGS))"; \
 	   echo "PKG_LIBS := $$(pkg-config --libs $(PKGS))"; \
 	   echo "FFTW_CFLAGS := $$(pkg-config --cflags fftw3)"; \
@@ -72,7 +72,7 @@ CORE_LIB  := $(B)/libbearingsim.a
 FRONT_LIB := $(B)/libbsfront.a
 BIN       := $(B)/bearingsim
 
-.PHONY: all run test unit e2e bench install uninstall clean distclean help check
+.PHONY: all run test unit e2e bench readme install uninstall clean distclean help
 all: $(BIN)
 
 # The core must stay free of front-end headers: it is compiled without them.
@@ -97,12 +97,12 @@ $(BIN): $(B)/src/cli/main.o $(FRONT_LIB) $(CORE_LIB)
 
 $(B)/tests/%: tests/%.c $(TEST_SUPPORT_OBJ) $(FRONT_LIB) $(CORE_LIB)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(CMOCKA_CFLAGS) -Itests -o $@ $< $(TEST_SUPPORT_OBJ) \
+	$(CC) $(ALL_CFLAGS) $(CMOCKA_CFLAGS) -Itests -Itests/support -o $@ $< $(TEST_SUPPORT_OBJ) \
 		$(FRONT_LIB) $(CORE_LIB) $(LDFLAGS) $(CMOCKA_LIBS) $(PKG_LIBS) $(CORE_LIBS)
 
 $(B)/bench/%: tests/bench/%.c $(FRONT_LIB) $(CORE_LIB)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< $(FRONT_LIB) $(CORE_LIB) $(LDFLAGS) \
+	$(CC) $(ALL_CFLAGS) -Itests -Itests/support -o $@ $< $(FRONT_LIB) $(CORE_LIB) $(LDFLAGS) \
 		$(PKG_LIBS) $(CORE_LIBS)
 
 # Runs the built-in default scenario, then the paper's three published cases
@@ -110,31 +110,23 @@ $(B)/bench/%: tests/bench/%.c $(FRONT_LIB) $(CORE_LIB)
 run: $(BIN)
 	@sh tools/make-run.sh $(BIN)
 
-test: unit e2e
-	@sh tools/summary.sh $(B)/test-results
+# Unit tests, then end-to-end scripts, one at a time; ends "N passed, N failed".
+test: $(TEST_BIN) $(BIN)
+	@sh tools/run-tests.sh $(CURDIR)/$(B)/test-results $(CURDIR)/$(BIN) $(addprefix $(CURDIR)/,$(TEST_BIN))
 
+# The two halves of `make test` on their own.
 unit: $(TEST_BIN) $(BIN)
-	@mkdir -p $(B)/test-results && rm -f $(B)/test-results/*
-	@for t in $(TEST_BIN); do \
-		n=$$(basename $$t); \
-		if BS_SRCDIR=$(CURDIR) BS_BIN=$(CURDIR)/$(BIN) $$t > $(B)/test-results/$$n.log 2>&1; \
-		then echo "PASS $$n"; echo "$$n pass" > $(B)/test-results/$$n.res; \
-		else echo "FAIL $$n"; cat $(B)/test-results/$$n.log; echo "$$n fail" > $(B)/test-results/$$n.res; fi; \
-		grep -E '^\[  (PASSED|FAILED)' $(B)/test-results/$$n.log | sed 's/^/    /'; \
-	done
+	@BS_NO_E2E=1 sh tools/run-tests.sh $(CURDIR)/$(B)/test-results $(CURDIR)/$(BIN) $(addprefix $(CURDIR)/,$(TEST_BIN))
 
 e2e: $(BIN)
-	@mkdir -p $(B)/test-results
-	@for t in tests/e2e/*.sh; do \
-		[ -e "$$t" ] || continue; \
-		n=$$(basename $$t .sh); \
-		if BS_SRCDIR=$(CURDIR) BS_BIN=$(CURDIR)/$(BIN) sh $$t > $(B)/test-results/e2e_$$n.log 2>&1; \
-		then echo "PASS e2e/$$n"; echo "e2e_$$n pass" > $(B)/test-results/e2e_$$n.res; \
-		else echo "FAIL e2e/$$n"; cat $(B)/test-results/e2e_$$n.log; echo "e2e_$$n fail" > $(B)/test-results/e2e_$$n.res; fi; \
-	done
+	@sh tools/run-tests.sh $(CURDIR)/$(B)/test-results $(CURDIR)/$(BIN)
 
 bench: $(BENCH_BIN) $(BIN)
 	@for b in $(BENCH_BIN); do BS_SRCDIR=$(CURDIR) BS_BIN=$(CURDIR)/$(BIN) $$b || exit 1; done
+
+# README.md's parameter list, regenerated from the parameter table.
+readme: $(BIN)
+	@sh tools/update-readme.sh $(BIN)
 
 install: $(BIN)
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(DATADIR)/presets $(DESTDIR)$(DATADIR)/themes \
