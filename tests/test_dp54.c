@@ -327,6 +327,13 @@ static void test_bad_tolerance(void **state)
 	assert_int_equal(bs_derive(&sc, &d, &err), BS_OK);
 	assert_null(bs_sim_new(&sc, &d, &err));
 	assert_int_equal(err.status, BS_ERR_RANGE);
+	/* atol_m = 0 is automatic (rtol x 10 um), not an error */
+	sc.solver.rtol = 1e-10;
+	sc.solver.atol = 0;
+	bs_sim *sim = bs_sim_new(&sc, &d, &err);
+	assert_non_null(sim);
+	assert_int_equal(bs_sim_advance(sim, 0.001, &err), BS_OK);
+	bs_sim_free(sim);
 }
 
 /* omega_ref for the paper's bearing: sqrt(1.5 W / (delta_s M)) ~ 3.25e3 rad/s. */

@@ -38,7 +38,7 @@ int bs_convergence_refine(const bs_scenario *sc, bs_scenario *fine, bs_error *er
 	fine->analysis.sample_rate = bs_scenario_sample_rate(sc);
 	if (sc->solver.method == BS_METHOD_DP54) {
 		int rc = set_param(fine, "solver.rtol", sc->solver.rtol / 100, err);
-		if (!rc)
+		if (!rc && sc->solver.atol > 0) /* 0 = automatic: follows rtol */
 			rc = set_param(fine, "solver.atol_m", sc->solver.atol / 100, err);
 		return rc;
 	}

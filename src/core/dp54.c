@@ -146,17 +146,20 @@ static double initial_step(struct bs_sim *sim, dp54_state *ds, const double f0[4
 int bs_dp54_init(struct bs_sim *sim, bs_error *err)
 {
 	const bs_solver *so = &sim->sc.solver;
-	if (!(so->rtol > 0) || !(so->atol > 0))
+	if (!(so->rtol > 0) || !(so->atol >= 0))
 		return bs_error_set(err, BS_ERR_RANGE, "solver.rtol",
-				    "dp54 needs solver.rtol > 0 and solver.atol_m > 0 (got %g, %g)",
+				    "dp54 needs solver.rtol > 0 and solver.atol_m >= 0 (got %g, %g)",
 				    so->rtol, so->atol);
 	dp54_state *ds = calloc(1, sizeof *ds);
 	if (!ds)
 		return bs_error_set(err, BS_ERR_NOMEM, "", "cannot allocate the dp54 state");
 	ds->rtol = so->rtol;
 	double w = bs_dp54_omega_ref(&sim->m);
-	ds->atol[0] = ds->atol[1] = so->atol;
-	ds->atol[2] = ds->atol[3] = so->atol * w;
+	/* atol_m = 0: follow rtol, as for a 10 um displacement (the clearance's
+	 * scale), so that tightening rtol alone keeps tightening the control. */
+	double atol = so->atol > 0 ? so->atol : so->rtol * BS_DP54_AUTO_ATOL_SCALE;
+	ds->atol[0] = ds->atol[1] = atol;
+	ds->atol[2] = ds->atol[3] = atol * w;
 	ds->hmax = so->step;
 	ds->h = 0;          /* chosen by the first step */
 	ds->err_old = 1e-4;

@@ -9,9 +9,13 @@
 
 #include "sim_internal.h"
 
+/* atol_m = 0 means rtol times this displacement (m). */
+#define BS_DP54_AUTO_ATOL_SCALE 1e-5
+
 /*
  * Set up the method state in sim: tolerances from sc.solver (rtol, atol_m;
- * velocities get atol_m * bs_dp54_omega_ref), largest step solver.step_s.
+ * atol_m = 0 means rtol * BS_DP54_AUTO_ATOL_SCALE; velocities get
+ * atol * bs_dp54_omega_ref), largest step solver.step_s.
  * The first step is chosen on the first bs_dp54_step.  Returns BS_OK,
  * BS_ERR_RANGE for non-positive tolerances, BS_ERR_NOMEM.  The state is
  * owned by sim (freed by bs_sim_free).
