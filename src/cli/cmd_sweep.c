@@ -61,7 +61,7 @@ static void usage(FILE *fp)
 	      "  --json[=FILE]        the same as JSON, on stdout instead of the table\n"
 	      "  --figures DIR        metrics against the varied key, envelope spectra stack\n"
 	      "  --format LIST        figure formats, png,pdf,svg (default png)\n"
-	      "  --theme NAME         figure theme (bearingsim presets --themes)\n"
+	      "  --theme NAME         figure theme: light, print, or a theme file\n"
 	      "  --shard K/N          run only the K-th of N slices of the grid (then merge)\n"
 	      "  --quiet, -q          no progress bar\n"
 	      "  -h, --help           this text\n", fp);
