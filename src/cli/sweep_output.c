@@ -355,6 +355,9 @@ void bs_sweep_write_table(FILE *fp, const bs_sweep_meta *m, const bs_sweep_row *
 		fprintf(fp, "\n%zu of %zu points ran (interrupted).\n", ran, n);
 	if (failed)
 		fprintf(fp, "\n%zu point%s failed.\n", failed, failed == 1 ? "" : "s");
+	if (!ens && ran > failed)
+		fputs("\nOne run per point: where the response is chaotic these numbers depend on\n"
+		      "the initial state; --ensemble N shows their spread.\n", fp);
 	if (ens)
 		fprintf(fp, "\n* sensitive: the 5-95 %% range of the %d runs from initial states "
 			    "perturbed by %g\n  is wide for this metric (%zu of %zu points are "
