@@ -109,9 +109,9 @@ void bs_axes_layout(bs_axes *ax)
 	if (ax->x.label[0])
 		bottom += label_height(st->font_label) + pad * 0.5;
 
-	/* y ticks: about one per 2.8 label heights of the area. */
+	/* y ticks: about one per 2.2 label heights of the area. */
 	double h = ax->ch - top - bottom;
-	int ymax = (int)floor(h / (th * 2.8));
+	int ymax = (int)floor(h / (th * 2.2));
 	ymax = ymax < 3 ? 3 : ymax > 9 ? 9 : ymax;
 	bs_ticks_nice(ax->y.lo, ax->y.hi, ymax, &ax->y.ticks);
 	if (ax->y.ticks.exponent != 0 && !ax->y.no_tick_labels)

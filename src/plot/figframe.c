@@ -77,7 +77,11 @@ double bs_fig_header(bs_fig *f, const char *title, const char *subtitle)
 	const bs_style *st = &f->st;
 	double y = st->pad * 1.5;
 	if (title && *title) {
-		double size = st->font_title + 1;
+		/* Shrink a long title to fit the page, down to the axis-label size. */
+		double size = st->font_title + 1, avail = f->width - 3 * st->pad;
+		while (size > st->font_label &&
+		       bs_text_width(f->cr, st, size, 1, title, NULL) > avail)
+			size -= 0.5;
 		bs_text(f->cr, st, size, 1, &f->theme.text, st->pad * 1.5, y, 0, 0, 0, title);
 		y += size * 1.25;
 	}

@@ -60,9 +60,9 @@ static const char *kind_title(const char *kind)
 static const char *method_text(int method)
 {
 	switch (method) {
-	case BS_METHOD_RK4: return "Classic RK4, fixed step (as the paper)";
-	case BS_METHOD_RK4_ALIGNED: return "Classic RK4 with defect-edge-aligned steps";
-	case BS_METHOD_DP54: return "Dormand\u2013Prince 5(4), adaptive";
+	case BS_METHOD_RK4: return "classic RK4 (as the paper)";
+	case BS_METHOD_RK4_ALIGNED: return "classic RK4, defect-edge-aligned steps";
+	case BS_METHOD_DP54: return "adaptive Dormand\u2013Prince 5(4)";
 	default: return bs_method_name(method);
 	}
 }
@@ -86,8 +86,9 @@ static void report_subtitle(const bs_result *r, char *buf, size_t size)
 	/* A cut line is still a readable line: truncation is fine here. */
 	int len = snprintf(buf, size,
 		 "PTP y = %s \u00b5m  \u00b7  PTP \u00ff = %s m/s\u00b2  \u00b7  RMS \u00ff = %s m/s\u00b2"
-		 "  \u00b7  kurtosis \u00ff = %s  \u00b7  at %.2f Hz: spectrum %s \u00b5m, envelope %s m/s\u00b2\n"
-		 "%s, %s %s \u00b5s, analysis window %s\u2013%s s, fs = %g kHz",
+		 "  \u00b7  kurtosis \u00ff = %s\n"
+		 "Line at %.2f Hz: spectrum %s \u00b5m, envelope %s m/s\u00b2  \u00b7  %s, %s %s \u00b5s"
+		 "  \u00b7  window %s\u2013%s s at %g kHz",
 		 a, b, c, d, m->line_frequency, e, g, method_text(sc->solver.method),
 		 sc->solver.method == BS_METHOD_DP54 ? "first step" : "step", dt, win0, win1,
 		 r->trace.fs / 1e3);
@@ -150,7 +151,7 @@ static int render(const bs_result *const *runs, const char *const *labels, size_
 	double w, h;
 	bs_figure_default_size(kind, compare, &w, &h);
 
-	char title[256], casename[160];
+	char title[256];
 	if (o->title)
 		snprintf(title, sizeof title, "%s", o->title);
 	else if (compare)
@@ -159,8 +160,7 @@ static int render(const bs_result *const *runs, const char *const *labels, size_
 	else if (!strcmp(kind, "report"))
 		bs_case_title(&runs[0]->scenario, 1, title, sizeof title);
 	else
-		snprintf(title, sizeof title, "%s: %s", kind_title(kind),
-			 bs_case_title(&runs[0]->scenario, 0, casename, sizeof casename));
+		bs_case_title(&runs[0]->scenario, 0, title, sizeof title);
 
 	bs_fig f;
 	int rc = bs_fig_begin(&f, path, w, h, o, title, err);

@@ -173,40 +173,73 @@ void bs_panel_waveforms(bs_fig *f, double x, double y, double w, double h,
 	legend(f, &top, runs, labels, n, BS_CORNER_NE);
 }
 
-/* Marker families asked for in f->markers, with the line style of each. */
-static void draw_markers(bs_fig *f, bs_axes *ax, const bs_result *r, double fhi)
+/* The marker families f->markers asks for (BPFO when none), into fam. */
+struct family {
+	double f0;
+	const char *name;
+	int harmonics;
+	int main;        /* the main fault: marker colour, dashed */
+	int skip;        /* shown by another family already */
+};
+
+/*
+ * The main line is the BPFO (= ORDF) of a defect, or the VCF (the same
+ * frequency) when every run is a normal bearing.
+ */
+static size_t families(const bs_fig *f, const bs_result *const *runs, size_t nruns,
+		       struct family *fam)
 {
+	const bs_result *r = runs[0];
+	int normal = 1;
+	for (size_t i = 0; i < nruns; i++)
+		normal &= runs[i]->scenario.defect.shape == BS_DEFECT_NONE;
 	unsigned m = f->markers ? f->markers : BS_MARK_BPFO;
 	if (m & BS_MARK_NONE)
-		return;
+		return 0;
 	const bs_fault_freqs *ff = &r->derived.freq;
 	int harm = r->scenario.plot.harmonics > 0 ? r->scenario.plot.harmonics : 1;
+	size_t n = 0;
+	if (m & BS_MARK_BPFO)
+		fam[n++] = (struct family){ ff->bpfo, normal ? "VCF" : "BPFO", harm, 1, 0 };
+	if (m & BS_MARK_BPFI)
+		fam[n++] = (struct family){ ff->bpfi, "BPFI", harm, 0, 0 };
+	if (m & BS_MARK_BSF)
+		fam[n++] = (struct family){ ff->bsf, "BSF", harm, 0, 0 };
+	/* 2×BSF is the BSF family's second line when that is drawn. */
+	if (m & BS_MARK_BSF2)
+		fam[n++] = (struct family){ ff->bsf2, "2\u00d7BSF", 1, 0,
+					    (m & BS_MARK_BSF) && harm >= 2 };
+	if (m & BS_MARK_FTF)
+		fam[n++] = (struct family){ ff->ftf, "FTF", harm, 0, 0 };
+	return n;
+}
+
+/* Marker lines of every family, then labels: fundamentals first, then 2×, 3×, ... */
+static void draw_markers(bs_fig *f, bs_axes *ax, const bs_result *const *runs, size_t nruns,
+			 double fhi)
+{
+	struct family fam[5];
+	size_t nf = families(f, runs, nruns, fam);
 	const bs_theme *th = &f->theme;
-	struct family {
-		unsigned flag;
-		double f0;
-		const char *name;
-		int harmonics;
-		int main;
-	} fam[] = {
-		{ BS_MARK_BPFO, ff->bpfo, r->scenario.defect.shape == BS_DEFECT_NONE ? "VCF" : "BPFO",
-		  harm, 1 },
-		{ BS_MARK_BPFI, ff->bpfi, "BPFI", harm, 0 },
-		{ BS_MARK_BSF, ff->bsf, "BSF", harm, 0 },
-		{ BS_MARK_BSF2, ff->bsf2, "2\u00d7BSF", 1, 0 },
-		{ BS_MARK_FTF, ff->ftf, "FTF", harm, 0 },
-	};
 	static const double main_dash[] = { 3.0, 2.0 }, other_dash[] = { 1.0, 1.5 };
-	for (size_t i = 0; i < sizeof fam / sizeof fam[0]; i++) {
-		if (!(m & fam[i].flag))
-			continue;
-		bs_marker mk[32];
-		size_t nm = bs_markers_for(fam[i].f0, fam[i].name, fam[i].harmonics, fhi, mk, 32);
-		bs_line l = bs_line_solid(fam[i].main ? &th->marker : &th->highlight, 0.75);
-		l.ndash = 2;
-		memcpy(l.dash, fam[i].main ? main_dash : other_dash, sizeof main_dash);
-		bs_plot_markers(ax, mk, nm, &l);
+	bs_marker mk[5][32];
+	size_t nm[5];
+	bs_line line[5];
+	int maxh = 0;
+	for (size_t i = 0; i < nf; i++) {
+		nm[i] = fam[i].skip ? 0 : bs_markers_for(fam[i].f0, fam[i].name, fam[i].harmonics,
+							 fhi, mk[i], 32);
+		line[i] = bs_line_solid(fam[i].main ? &th->marker : &th->highlight, 0.75);
+		line[i].ndash = 2;
+		memcpy(line[i].dash, fam[i].main ? main_dash : other_dash, sizeof main_dash);
+		bs_plot_marker_lines(ax, mk[i], nm[i], &line[i]);
+		maxh = fam[i].harmonics > maxh ? fam[i].harmonics : maxh;
 	}
+	for (int h = 1; h <= maxh; h++)
+		for (size_t i = 0; i < nf; i++)
+			for (size_t k = 0; k < nm[i]; k++)
+				if (mk[i][k].harmonic == h)
+					bs_plot_marker_label(ax, &mk[i][k], &line[i].color);
 }
 
 void bs_panel_spectrum(bs_fig *f, double x, double y, double w, double h,
@@ -231,8 +264,9 @@ void bs_panel_spectrum(bs_fig *f, double x, double y, double w, double h,
 	const char *ylabel = env ? "Envelope of \u00ff (m/s\u00b2)" :
 		runs[0]->scenario.analysis.scaling == BS_SCALING_PAPER ?
 		"|Y|/N of y (\u00b5m)" : "Amplitude of y (\u00b5m)";
-	unsigned m = f->markers ? f->markers : BS_MARK_BPFO;
-	int rows = (m & BS_MARK_NONE) ? 0 : (m & ~(unsigned)BS_MARK_BPFO) ? 2 : 1;
+	struct family fam[5];
+	size_t nf = families(f, runs, n, fam);
+	int rows = nf == 0 ? 0 : nf == 1 ? 1 : nf == 2 ? 2 : 3;
 
 	bs_axes ax;
 	bs_axes_init(&ax, f->cr, &f->st, x, y, w, h);
@@ -243,7 +277,7 @@ void bs_panel_spectrum(bs_fig *f, double x, double y, double w, double h,
 	bs_axes_layout(&ax);
 	fit_ylabel(&ax, env ? "Env. \u00ff (m/s\u00b2)" : "y (\u00b5m)");
 	bs_axes_draw_grid(&ax);
-	draw_markers(f, &ax, runs[0], fhi);
+	draw_markers(f, &ax, runs, n, fhi);
 	for (size_t i = 0; i < n; i++) {
 		const bs_spectrum *sp = env ? &runs[i]->env : &runs[i]->disp;
 		if (sp->n < 2)

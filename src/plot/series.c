@@ -257,35 +257,51 @@ void bs_plot_band(const bs_axes *ax, const double *x, const double *ylo,
 	bs_axes_unclip(ax);
 }
 
-void bs_plot_markers(bs_axes *ax, const bs_marker *m, size_t n, const bs_line *l)
+void bs_plot_marker_lines(const bs_axes *ax, const bs_marker *m, size_t n, const bs_line *l)
 {
 	cairo_t *cr = ax->cr;
-	const bs_style *st = ax->st;
+	bs_axes_clip(ax);
+	set_line(cr, l);
 	for (size_t i = 0; i < n; i++) {
 		if (m[i].f < ax->x.lo || m[i].f > ax->x.hi)
 			continue;
 		double px = bs_axes_px(ax, m[i].f);
-		bs_axes_clip(ax);
-		set_line(cr, l);
 		cairo_move_to(cr, px, ax->y0);
 		cairo_line_to(cr, px, ax->y0 + ax->h);
-		cairo_stroke(cr);
-		bs_axes_unclip(ax);
-
-		char full[64], shrt[16];
-		bs_marker_label(&m[i], 0, full, sizeof full);
-		snprintf(shrt, sizeof shrt, "%d\u00d7", m[i].harmonic);
-		const char *text = full;
-		double w = bs_text_width(cr, st, st->font_small, 0, full, NULL);
-		double y = bs_axes_place_label(ax, px, w);
-		if (y < 0 && m[i].harmonic > 1) {
-			text = shrt;
-			w = bs_text_width(cr, st, st->font_small, 0, shrt, NULL);
-			y = bs_axes_place_label(ax, px, w);
-		}
-		if (y >= 0)
-			bs_text(cr, st, st->font_small, 0, &l->color, px, y, 0.5, 1, 0, text);
 	}
+	cairo_stroke(cr);
+	bs_axes_unclip(ax);
+}
+
+int bs_plot_marker_label(bs_axes *ax, const bs_marker *m, const bs_rgba *c)
+{
+	cairo_t *cr = ax->cr;
+	const bs_style *st = ax->st;
+	if (m->f < ax->x.lo || m->f > ax->x.hi)
+		return 0;
+	double px = bs_axes_px(ax, m->f);
+	char full[64], shrt[16];
+	bs_marker_label(m, 0, full, sizeof full);
+	snprintf(shrt, sizeof shrt, "%d\u00d7", m->harmonic);
+	const char *text = full;
+	double w = bs_text_width(cr, st, st->font_small, 0, full, NULL);
+	double y = bs_axes_place_label(ax, px, w);
+	if (y < 0 && m->harmonic > 1) {
+		text = shrt;
+		w = bs_text_width(cr, st, st->font_small, 0, shrt, NULL);
+		y = bs_axes_place_label(ax, px, w);
+	}
+	if (y < 0)
+		return 0;
+	bs_text(cr, st, st->font_small, 0, c, px, y, 0.5, 1, 0, text);
+	return 1;
+}
+
+void bs_plot_markers(bs_axes *ax, const bs_marker *m, size_t n, const bs_line *l)
+{
+	bs_plot_marker_lines(ax, m, n, l);
+	for (size_t i = 0; i < n; i++)
+		bs_plot_marker_label(ax, &m[i], &l->color);
 }
 
 void bs_plot_legend(const bs_axes *ax, const bs_legend_item *items, size_t n, int corner)

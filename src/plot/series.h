@@ -55,9 +55,18 @@ void bs_plot_band(const bs_axes *ax, const double *x, const double *ylo,
  * Vertical marker lines at m[k].f (x units) in style l, each labelled above
  * the plot area ("BPFO", "2×BPFO", or "2×" when the full name finds no
  * room, or nothing when neither fits) in colour l->color.  Reserve label
- * rows with bs_axes_reserve_label_rows before bs_axes_layout.
+ * rows with bs_axes_reserve_label_rows before bs_axes_layout.  Labels are
+ * placed first come, first served: to favour some (fundamentals over
+ * harmonics), draw the lines with bs_plot_marker_lines and then call
+ * bs_plot_marker_label in order of importance.
  */
 void bs_plot_markers(bs_axes *ax, const bs_marker *m, size_t n, const bs_line *l);
+
+/* Only the vertical lines of bs_plot_markers. */
+void bs_plot_marker_lines(const bs_axes *ax, const bs_marker *m, size_t n, const bs_line *l);
+
+/* Only the label of one marker, in colour c; returns 1 when it found room. */
+int bs_plot_marker_label(bs_axes *ax, const bs_marker *m, const bs_rgba *c);
 
 typedef struct bs_legend_item {
 	const char *label;     /* UTF-8, not owned */
