@@ -174,6 +174,7 @@ static void test_refine(void **state)
 	bs_scenario sc, f;
 	bs_error err;
 	bs_scenario_default(&sc);
+	sc.solver.method = BS_METHOD_RK4;
 	assert_int_equal(bs_convergence_refine(&sc, &f, &err), BS_OK);
 	assert_true(f.solver.step == sc.solver.step / 2);
 	assert_true(f.analysis.sample_rate == 1 / sc.solver.step); /* pinned */
@@ -239,6 +240,7 @@ static void test_paper_scheme_not_converged(void **state)
 	(void)state;
 	bs_scenario sc;
 	bs_scenario_default(&sc);
+	sc.solver.method = BS_METHOD_RK4; /* the paper's scheme */
 	sc.defect.shape = BS_DEFECT_HALFSINE;
 	bs_convergence c;
 	bs_error err;

@@ -70,7 +70,7 @@ static void acceleration_sign_follows_eq7(void **state)
 	(void)state;
 	bs_scenario sc;
 	bs_result r;
-	bs_test_scenario(&sc, "defect.shape=rectangular", NULL);
+	bs_test_scenario(&sc, "defect.shape=rectangular", "solver.method=rk4", NULL);
 	bs_test_run(&sc, &r);
 	/* The ball dropping into the defect unloads the race: the centre
 	 * falls, then the edge throws it up, so y'' peaks positive. */

@@ -33,7 +33,7 @@ static void fourth_order_on_a_smooth_problem(void **state)
 {
 	(void)state;
 	bs_scenario sc;
-	bs_test_scenario(&sc, "defect.shape=none", "bearing.clearance_um=-15",
+	bs_test_scenario(&sc, "solver.method=rk4", "defect.shape=none", "bearing.clearance_um=-15",
 			 "solver.duration_s=0.02", "analysis.window_start_s=0.01",
 			 "analysis.sample_rate_hz=10000", NULL);
 	double ref[4], s1[4], s2[4], s3[4];
@@ -68,7 +68,7 @@ static void aligned_equals_plain_without_a_defect(void **state)
 	(void)state;
 	bs_scenario a, b;
 	bs_result ra, rb;
-	bs_test_scenario(&a, "defect.shape=none", "solver.duration_s=0.1",
+	bs_test_scenario(&a, "solver.method=rk4", "defect.shape=none", "solver.duration_s=0.1",
 			 "analysis.window_start_s=0.05", NULL);
 	b = a;
 	b.solver.method = BS_METHOD_RK4_ALIGNED;
@@ -87,7 +87,7 @@ static void sampler_on_and_between_steps(void **state)
 	(void)state;
 	bs_scenario sc;
 	bs_result full, half, third;
-	bs_test_scenario(&sc, "defect.shape=none", "solver.duration_s=0.1",
+	bs_test_scenario(&sc, "solver.method=rk4", "defect.shape=none", "solver.duration_s=0.1",
 			 "analysis.window_start_s=0.05", NULL);
 	bs_test_run(&sc, &full);
 	sc.analysis.sample_rate = 5e4;
@@ -141,7 +141,7 @@ static void unstable_step_reports_divergence(void **state)
 	bs_scenario sc;
 	bs_result r;
 	bs_error err;
-	bs_test_scenario(&sc, "defect.shape=none", "solver.step_s=0.001",
+	bs_test_scenario(&sc, "solver.method=rk4", "defect.shape=none", "solver.step_s=0.001",
 			 "analysis.sample_rate_hz=1000", NULL);
 	assert_int_equal(bs_run(&sc, NULL, &r, &err), BS_ERR_DIVERGED);
 	assert_string_equal(err.key, "solver.step_s");

@@ -94,7 +94,12 @@ static void print_table(const bs_result *r, const bs_reference *ref,
 	int utf8 = bs_locale_is_utf8();
 	bs_report_scenario(stdout, &r->scenario, utf8);
 	bs_report_derived(stdout, &r->scenario, &r->derived, utf8);
-	bs_report_metrics(stdout, r, ref, utf8);
+	size_t n;
+	bs_metric_defs(&n);
+	const char *flags[64] = { 0 };
+	for (size_t k = 0; k < n && k < 64; k++)
+		flags[k] = bs_cli_trust_flag(trust, k);
+	bs_report_metrics(stdout, r, ref, flags, utf8);
 	if (bs_result_warning_count(r))
 		fputc('\n', stdout);
 	bs_report_warnings(stdout, r);

@@ -66,7 +66,8 @@ void bs_report_derived(FILE *fp, const bs_scenario *sc, const bs_derived *d, int
 }
 
 /* The paper reports y in a range and the readouts the metric table marks. */
-void bs_report_metrics(FILE *fp, const bs_result *r, const bs_reference *ref, int utf8)
+void bs_report_metrics(FILE *fp, const bs_result *r, const bs_reference *ref,
+		       const char *const *flags, int utf8)
 {
 	size_t n;
 	const bs_metric_def *defs = bs_metric_defs(&n);
@@ -91,6 +92,8 @@ void bs_report_metrics(FILE *fp, const bs_result *r, const bs_reference *ref, in
 			double pv = ref->value[i] * m->display_scale;
 			fprintf(fp, " %14.6g %+8.2f%%", pv, 100 * (v - pv) / fabs(pv));
 		}
+		if (flags && flags[i])
+			fprintf(fp, "  (%s)", flags[i]);
 		fputc('\n', fp);
 	}
 	const bs_solver_stats *st = &r->stats;
@@ -104,8 +107,15 @@ void bs_report_metrics(FILE *fp, const bs_result *r, const bs_reference *ref, in
 
 static const char *const warn_paper =
 	"rk4 with a fixed step lets steps straddle the defect edges: with a defect these "
-	"numbers reproduce the paper but are not converged (try solver.method = rk4-aligned "
-	"or dp54, and --ensemble to see their spread)";
+	"numbers reproduce the paper but are not converged (solver.method = dp54 converges "
+	"them; --check-convergence shows by how much they move)";
+static const char *const warn_loose =
+	"solver.rtol above 1e-11 leaves defect cases unconverged by up to several percent "
+	"(--check-convergence measures it)";
+static const char *const warn_chaos =
+	"defects from about 0.5 mm (rectangular) or 1 mm (half-sine) up give a chaotic "
+	"response: peak-to-peak values of a single run can be off by tens of percent; "
+	"--ensemble 16 shows their spread";
 static const char *const warn_bottom =
 	"the ball reaches the bottom of the defect (eq. 2 exceeds defect.depth_mm): the "
 	"depth is used as the drop";
@@ -116,9 +126,15 @@ static int warnings(const bs_result *r, const char **out)
 {
 	int n = 0;
 	const bs_scenario *sc = &r->scenario;
-	if (sc->solver.method == BS_METHOD_RK4 && sc->defect.shape != BS_DEFECT_NONE)
+	int defect = sc->defect.shape != BS_DEFECT_NONE;
+	if (sc->solver.method == BS_METHOD_RK4 && defect)
 		out[n++] = warn_paper;
-	if (sc->defect.shape != BS_DEFECT_NONE && r->derived.bottomed_out)
+	if (sc->solver.method == BS_METHOD_DP54 && defect && sc->solver.rtol > 1e-11)
+		out[n++] = warn_loose;
+	if ((sc->defect.shape == BS_DEFECT_RECTANGULAR && sc->defect.length >= 0.5e-3) ||
+	    (sc->defect.shape == BS_DEFECT_HALFSINE && sc->defect.length >= 1e-3))
+		out[n++] = warn_chaos;
+	if (defect && r->derived.bottomed_out)
 		out[n++] = warn_bottom;
 	if (sc->analysis.window_start < 0.35)
 		out[n++] = warn_transient;

@@ -21,8 +21,13 @@ void bs_report_scenario(FILE *fp, const bs_scenario *sc, int utf8);
 /* Derived quantities: K, Dmax, span, fault frequencies. */
 void bs_report_derived(FILE *fp, const bs_scenario *sc, const bs_derived *d, int utf8);
 
-/* Readouts of a run; ref (may be NULL) adds a "published" column. */
-void bs_report_metrics(FILE *fp, const bs_result *r, const bs_reference *ref, int utf8);
+/*
+ * Readouts of a run; ref (may be NULL) adds a "published" column; flags (may
+ * be NULL) holds, per metric of bs_metric_defs(), a word to print after the
+ * value ("sensitive", "not converged") or NULL.
+ */
+void bs_report_metrics(FILE *fp, const bs_result *r, const bs_reference *ref,
+		       const char *const *flags, int utf8);
 
 /* Plain-language cautions about a result (non-converged scheme, bottoming). */
 void bs_report_warnings(FILE *fp, const bs_result *r);

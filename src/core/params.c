@@ -28,8 +28,10 @@ static const char *const envelope_names[] = { "demod", "hilbert", "hilbert-band"
 	  (double)(sizeof names / sizeof names[0] - 2), 1, names, 0, h }
 
 /*
- * Defaults are the paper's SKF 6305 case (MODEL.md, "Inputs"), with the
- * half-sine 0.5 mm defect and the paper's solver (README, "Which solver").
+ * Defaults are the paper's SKF 6305 case (MODEL.md, "Inputs") with the
+ * half-sine 0.5 mm defect, solved by the adaptive dp54 at a tolerance that
+ * converges it; the paper's own scheme is `--preset paper` (README,
+ * "Which solver, and when to trust a number").
  */
 static const bs_param table[] = {
 	I("bearing.balls", bearing.balls, 7, 3, BS_MAX_BALLS,
@@ -73,16 +75,18 @@ static const bs_param table[] = {
 	  270, 0, 360, 5, 0, "Defect centre angle alpha from +X, counter-clockwise (270 = bottom)"),
 	C("defect.span", defect.span, span_names, 0,
 	  "Angular span rule (eq. 3): paper 2 asin(Ld/Ro) or geometric 2 asin(Ld/2Ro)"),
-	C("solver.method", solver.method, method_names, 0,
+	C("solver.method", solver.method, method_names, 2,
 	  "Integrator: rk4 (paper, fixed step), rk4-aligned (steps land on defect edges), dp54 (adaptive)"),
 	D("solver.step_s", "s", solver.step, 1,
 	  1e-5, 1e-8, 1e-3, 2, BS_PARAM_LOG_STEP, "Fixed step (rk4, rk4-aligned); largest step (dp54)"),
 	D("solver.duration_s", "s", solver.duration, 1,
 	  0.7, 0.001, 100, 0.1, 0, "Simulated span from t = 0"),
 	D("solver.rtol", "", solver.rtol, 1,
-	  1e-10, 1e-14, 1e-2, 10, BS_PARAM_LOG_STEP, "Relative tolerance (dp54)"),
+	  1e-12, 1e-14, 1e-2, 10, BS_PARAM_LOG_STEP,
+	  "Relative tolerance (dp54); 1e-12 converges the paper's cases to 0.1 %"),
 	D("solver.atol_m", "m", solver.atol, 1,
-	  1e-16, 1e-22, 1e-6, 10, BS_PARAM_LOG_STEP, "Absolute tolerance on displacement (dp54)"),
+	  0, 1e-22, 1e-6, 10, BS_PARAM_ZERO_AUTO | BS_PARAM_LOG_STEP,
+	  "Absolute tolerance on displacement (dp54); 0 = rtol x 10 um"),
 	D("analysis.window_start_s", "s", analysis.window_start, 1,
 	  0.35, 0, 100, 0.05, 0, "Start of the analysis window, which ends at solver.duration_s"),
 	D("analysis.sample_rate_hz", "Hz", analysis.sample_rate, 1,

@@ -48,10 +48,15 @@ for path in need:
         v = v[part]
     assert isinstance(v, (int, float)), path
 assert r["scenario"]["defect"]["shape"] == "halfsine"
+assert r["solver"]["method"] == "dp54"
 assert abs(r["derived"]["stiffness"] / 9.67814753014e9 - 1) < 1e-9
-assert abs(r["metrics"]["acc_ptp"] / 51.167 - 1) < 5e-3
+# The default (dp54, rtol 1e-12) gives the converged response, not the paper's.
+assert abs(r["metrics"]["y_ptp"] / 4.7467e-6 - 1) < 1e-3, r["metrics"]["y_ptp"]
 PY
 then ok "run --json has the documented keys"; else bad "run --json"; fi
+if "$bin" run --json --preset paper --set defect.shape=halfsine > "$tmp/paper.json" &&
+   $py -c 'import json,sys; r=json.load(open(sys.argv[1])); assert abs(r["metrics"]["acc_ptp"]/51.167-1) < 5e-3' "$tmp/paper.json"
+then ok "--preset paper reproduces the published PTPAY"; else bad "--preset paper"; fi
 
 # CSV of the window: header + 35000 rows.
 if "$bin" run --quiet --csv "$tmp/trace.csv" > /dev/null &&
