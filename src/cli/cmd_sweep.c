@@ -354,7 +354,7 @@ int bs_cmd_sweep(int argc, char **argv)
 
 	size_t k = 1, nshards = 1, size = bs_sweep_grid_size(&g);
 	if (o.shard && bs_sweep_shard_parse(o.shard, &k, &nshards, &err)) {
-		fprintf(stderr, "bearingsim: --shard %s\n", err.msg);
+		fprintf(stderr, "bearingsim: --%s\n", err.msg);
 		rc = BS_EXIT_USAGE;
 		goto out_grid;
 	}

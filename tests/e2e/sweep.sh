@@ -1,0 +1,214 @@
+#!/bin/sh
+# `bearingsim sweep` and `merge` as a user meets them: a small grid on short
+# spans (mechanics, not physics), CSV/JSON with one row per point, the
+# --jobs and --shard invariance of the output bytes, merge rejecting parts of
+# other studies, the sweep group of a scenario file, bad input (exit 2, no
+# file), Ctrl-C keeping finished rows (exit 130), and figures.
+set -u
+bin=${BS_BIN:-build/bearingsim}
+src=${BS_SRCDIR:-.}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+py=/usr/bin/python3
+pass=0
+fail=0
+
+ok() { pass=$((pass + 1)); echo "ok   $1"; }
+bad() { fail=$((fail + 1)); echo "FAIL $1"; }
+
+# expect_error NAME STATUS FRAGMENT... -- ARGS...: run ARGS, check status and stderr.
+expect_error() {
+	name=$1 want=$2
+	shift 2
+	frags=""
+	while [ "$1" != "--" ]; do frags="$frags
+$1"; shift; done
+	shift
+	"$bin" "$@" > "$tmp/out" 2> "$tmp/err"
+	st=$?
+	if [ "$st" != "$want" ]; then bad "$name: exit $st, want $want: $(cat "$tmp/err")"; return; fi
+	echo "$frags" | while IFS= read -r f; do
+		[ -z "$f" ] && continue
+		grep -qF -- "$f" "$tmp/err" || { echo "missing '$f' in: $(cat "$tmp/err")"; exit 1; }
+	done || { bad "$name"; return; }
+	ok "$name"
+}
+
+short="--set solver.duration_s=0.1 --set analysis.window_start_s=0.05"
+grid="--vary defect.length_mm=0.25:1:0.25 --vary defect.shape=rectangular,halfsine"
+
+# A full run: table on stdout, CSV and JSON with one row per point.
+if "$bin" sweep $short $grid --csv "$tmp/full.csv" --json="$tmp/full.json" -q \
+	> "$tmp/table.txt" 2> "$tmp/err"; then
+	ok "sweep runs"
+else
+	bad "sweep runs: $(cat "$tmp/err")"
+fi
+if grep -q "Sweep of 8 points" "$tmp/table.txt" && grep -q "halfsine" "$tmp/table.txt"; then
+	ok "table on stdout"
+else
+	bad "table on stdout: $(cat "$tmp/table.txt")"
+fi
+if $py - "$tmp/full.csv" "$tmp/full.json" <<'PY'
+import csv, json, sys
+rows = list(csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith("#")))
+assert len(rows) == 8, len(rows)
+assert [r["index"] for r in rows] == [str(i) for i in range(8)]
+assert rows[3]["defect.length_mm"] == "0.5" and rows[3]["defect.shape"] == "halfsine", rows[3]
+for key in ("y_ptp", "acc_ptp", "acc_rms", "kurtosis", "disp_line", "env_line", "dmax"):
+    assert float(rows[5][key]) > 0, key
+j = json.load(open(sys.argv[2]))
+assert j["sweep"]["points"] == 8 and len(j["rows"]) == 8
+assert j["sweep"]["vary"] == ["defect.length_mm=0.25,0.5,0.75,1", "defect.shape=rectangular,halfsine"]
+r = j["rows"][3]
+assert r["point"] == {"defect.length_mm": 0.5, "defect.shape": "halfsine"} and r["status"] == "ok"
+assert abs(r["metrics"]["acc_ptp"] - float(rows[3]["acc_ptp"])) <= 1e-9 * abs(r["metrics"]["acc_ptp"])
+PY
+then ok "CSV and JSON rows"; else bad "CSV and JSON rows"; fi
+
+# The same bytes whatever the thread count.
+"$bin" sweep $short $grid --jobs 1 --csv "$tmp/j1.csv" -q > /dev/null 2>&1
+"$bin" sweep $short $grid --jobs 3 --csv "$tmp/j3.csv" -q > /dev/null 2>&1
+if cmp -s "$tmp/j1.csv" "$tmp/full.csv" && cmp -s "$tmp/j3.csv" "$tmp/full.csv"; then
+	ok "--jobs 1, 3 and default give identical CSV"
+else
+	bad "--jobs changes the CSV"
+fi
+
+# Shards 1/2 + 2/2, merged, give the unsharded files exactly.
+for k in 1 2; do
+	"$bin" sweep $short $grid --shard $k/2 --csv "$tmp/p$k.csv" --json="$tmp/p$k.json" -q \
+		> /dev/null 2>&1
+done
+if "$bin" merge "$tmp/p2.csv" "$tmp/p1.csv" -o "$tmp/m.csv" && cmp -s "$tmp/m.csv" "$tmp/full.csv"; then
+	ok "merge of shards 1/2 + 2/2 equals the unsharded CSV"
+else
+	bad "merged CSV differs from the unsharded one"
+fi
+if "$bin" merge "$tmp/p1.json" "$tmp/p2.json" > "$tmp/m.json" && cmp -s "$tmp/m.json" "$tmp/full.json"; then
+	ok "merge of shards equals the unsharded JSON"
+else
+	bad "merged JSON differs from the unsharded one"
+fi
+if [ "$(grep -vc '^#' "$tmp/p1.csv")" = 5 ] && grep -q '^# shard: 1/2$' "$tmp/p1.csv"; then
+	ok "shard 1/2 holds half the points"
+else
+	bad "shard 1/2 rows"
+fi
+
+# Merge rejects parts that do not belong together, writing nothing.
+"$bin" sweep $short --set load.radial_n=150 $grid --shard 2/2 --csv "$tmp/q2.csv" -q > /dev/null 2>&1
+"$bin" sweep $short --vary defect.length_mm=0.25:1:0.25 --vary defect.shape=rectangular,none \
+	--shard 2/2 --csv "$tmp/g2.csv" -q > /dev/null 2>&1
+"$bin" sweep $short $grid --ensemble 2 --shard 2/2 --csv "$tmp/e2.csv" -q > /dev/null 2>&1
+sed 's/^# bearingsim [^ ]* sweep$/# bearingsim 9.9.9 sweep/' "$tmp/p2.csv" > "$tmp/v2.csv"
+expect_error "merge: other scenario" 2 "not parts of one sweep" "different scenarios" \
+	"load.radial_n=150" -- merge "$tmp/p1.csv" "$tmp/q2.csv" -o "$tmp/bad.csv"
+expect_error "merge: other grid" 2 "different grids" "defect.shape=rectangular,none" \
+	-- merge "$tmp/p1.csv" "$tmp/g2.csv" -o "$tmp/bad.csv"
+expect_error "merge: other ensemble" 2 "different --ensemble sizes" \
+	-- merge "$tmp/p1.csv" "$tmp/e2.csv" -o "$tmp/bad.csv"
+expect_error "merge: other version" 2 "different bearingsim versions" "9.9.9" \
+	-- merge "$tmp/p1.csv" "$tmp/v2.csv" -o "$tmp/bad.csv"
+expect_error "merge: CSV with JSON" 2 "is CSV but" -- merge "$tmp/p1.csv" "$tmp/p2.json"
+expect_error "merge: the same shard twice" 2 "point 0 is in both" \
+	-- merge "$tmp/p1.csv" "$tmp/p1.csv" -o "$tmp/bad.csv"
+expect_error "merge: a missing shard" 2 "4 of 8 points are missing" "--partial" \
+	-- merge "$tmp/p1.csv" -o "$tmp/bad.csv"
+expect_error "merge: not a sweep file" 2 "not a file written by bearingsim sweep" \
+	-- merge "$tmp/table.txt"
+if [ ! -e "$tmp/bad.csv" ]; then ok "rejected merges write nothing"; else bad "a rejected merge wrote a file"; fi
+if "$bin" merge --partial "$tmp/p1.csv" -o "$tmp/part.csv" 2> "$tmp/err" &&
+   grep -q '^# shard: partial$' "$tmp/part.csv"; then
+	ok "merge --partial"
+else
+	bad "merge --partial: $(cat "$tmp/err")"
+fi
+
+# The sweep group of a scenario file; --vary of the same key replaces it.
+cat > "$tmp/study.cfg" <<'EOF'
+solver = { duration_s = 0.1; };
+analysis = { window_start_s = 0.05; };
+sweep = {
+  vary = ( "defect.length_mm=0.25:1:0.25",
+           "defect.shape=rectangular,halfsine" );
+};
+EOF
+if "$bin" sweep "$tmp/study.cfg" --csv "$tmp/file.csv" -q > /dev/null 2>&1 &&
+   [ "$(grep -v '^# set:' "$tmp/file.csv")" = "$(grep -v '^# set:' "$tmp/full.csv")" ]; then
+	ok "sweep group in a scenario file"
+else
+	bad "sweep group in a scenario file"
+fi
+if "$bin" sweep "$tmp/study.cfg" --vary defect.shape=none --csv "$tmp/over.csv" -q > /dev/null 2>&1 &&
+   grep -q '^# vary: defect.shape=none$' "$tmp/over.csv" && [ "$(grep -vc '^#' "$tmp/over.csv")" = 5 ]; then
+	ok "--vary replaces the file's axis of the same key"
+else
+	bad "--vary over the file's axis"
+fi
+printf 'sweep = {\n  vary = ( "defect.length_mm=0.5,99" );\n};\n' > "$tmp/range.cfg"
+expect_error "file: value out of range" 2 "range.cfg:2:" "defect.length_mm = 99" "0.001 to 50 mm" \
+	-- sweep "$tmp/range.cfg"
+printf 'sweep = {\n  vary = ( "defect.length_mm=0.5" );\n  jobs = 4;\n};\n' > "$tmp/key.cfg"
+expect_error "file: unknown setting" 2 "key.cfg:3:" "sweep.jobs" -- sweep "$tmp/key.cfg"
+printf 'sweep = {\n  vary = "defect.length_mm=0.5";\n  ensemble = 0;\n};\n' > "$tmp/ens.cfg"
+expect_error "file: bad ensemble" 2 "ens.cfg:3:" "sweep.ensemble" -- sweep "$tmp/ens.cfg"
+
+# Bad input: a clear message, exit 2, no file.
+expect_error "unknown key" 2 "--vary defect.lenght_mm=1" "unknown parameter" \
+	-- sweep --vary defect.lenght_mm=1 --csv "$tmp/no.csv"
+expect_error "value out of range" 2 "defect.length_mm = 60" "0.001 to 50 mm" \
+	-- sweep --vary defect.length_mm=0.5,60 --csv "$tmp/no.csv"
+expect_error "empty list" 2 "empty" -- sweep --vary defect.length_mm= --csv "$tmp/no.csv"
+expect_error "zero step" 2 "STEP must be positive" -- sweep --vary defect.length_mm=0.1:1:0
+expect_error "negative step" 2 "STEP must be positive" -- sweep --vary defect.length_mm=0.1:1:-0.1
+expect_error "too many points" 2 "more than the 1000000" -- sweep --vary defect.length_mm=0.001:50:1e-6
+expect_error "impossible corner" 2 "grid point 1 (defect.length_mm=12)" \
+	-- sweep --vary defect.length_mm=0.5,12 --csv "$tmp/no.csv"
+expect_error "nothing to vary" 2 "nothing to vary" -- sweep
+expect_error "bad shard" 2 '--shard "3/2"' "1 <= K <= N" -- sweep --vary defect.length_mm=0.5 --shard 3/2
+expect_error "bad jobs" 2 "--jobs 0" -- sweep --vary defect.length_mm=0.5 --jobs 0
+expect_error "bad output dir" 2 "--csv" -- sweep $short --vary defect.length_mm=0.5 \
+	--csv "$tmp/missing/x.csv"
+expect_error "bad figures dir" 2 "--figures" "not a directory" \
+	-- sweep $short --vary defect.length_mm=0.5 --figures "$tmp/missing"
+if [ ! -e "$tmp/no.csv" ]; then ok "bad input writes no file"; else bad "bad input wrote a file"; fi
+
+# Ctrl-C: the finished rows are written, the exit status is 130.
+"$bin" sweep --set solver.duration_s=3 --set analysis.window_start_s=2.9 \
+	--vary defect.length_mm=0.1:2:0.1 --vary defect.shape=rectangular,halfsine --jobs 2 \
+	--csv "$tmp/int.csv" > "$tmp/int.txt" 2> "$tmp/int.err" &
+pid=$!
+n=0
+while [ $n -lt 100 ] && ! grep -q . "$tmp/int.txt" 2>/dev/null; do
+	sleep 0.05
+	n=$((n + 1))
+	# Interrupt once a few points are likely done (each takes ~0.1-0.3 s).
+	[ $n = 16 ] && kill -INT $pid 2>/dev/null
+done
+wait $pid
+st=$?
+rows=$(grep -vc '^#' "$tmp/int.csv" 2>/dev/null || echo 0)
+rows=$((rows - 1))
+if [ "$st" = 130 ] && [ "$rows" -ge 0 ] && [ "$rows" -lt 40 ] &&
+   grep -q "interrupted: $rows of 40 points finished and written" "$tmp/int.err" &&
+   grep -q "^$rows of 40 points ran (interrupted)" "$tmp/int.txt" &&
+   [ "$(grep -v '^#' "$tmp/int.csv" | tail -n +2 | cut -d, -f4 | grep -vc '^ok$')" = 0 ]; then
+	ok "Ctrl-C keeps the $rows finished rows, exit 130"
+else
+	bad "Ctrl-C: exit $st, $rows rows, $(cat "$tmp/int.err")"
+fi
+
+# Figures: metrics against the numeric key, one envelope stack per case.
+mkdir -p "$tmp/fig"
+if "$bin" sweep $short $grid --ensemble 2 --figures "$tmp/fig" --format png,svg -q \
+	> /dev/null 2> "$tmp/err" &&
+   [ -s "$tmp/fig/sweep-metrics.png" ] && [ -s "$tmp/fig/sweep-metrics.svg" ] &&
+   [ -s "$tmp/fig/sweep-envelope-rectangular.png" ] && [ -s "$tmp/fig/sweep-envelope-halfsine.svg" ]; then
+	ok "figures"
+else
+	bad "figures: $(ls "$tmp/fig") $(cat "$tmp/err")"
+fi
+
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]
