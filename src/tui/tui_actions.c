@@ -1,0 +1,146 @@
+/* tui_actions.c - file actions of the workbench (see tui_actions.h). */
+#include "tui/tui_actions.h"
+
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "config/scenario_file.h"
+#include "io/datadir.h"
+#include "tui/tui_export.h"
+
+static int same_file(const char *a, const char *b)
+{
+	char ra[PATH_MAX], rb[PATH_MAX];
+	if (!a[0] || !b[0])
+		return 0;
+	if (realpath(a, ra) && realpath(b, rb))
+		return strcmp(ra, rb) == 0;
+	return strcmp(a, b) == 0;
+}
+
+unsigned tui_action_save(tui_state *st, const char *path, int force)
+{
+	bs_error err;
+	if (!path || !path[0]) {
+		tui_state_status(st, 1, "not saved: no file name given");
+		return TUI_DIRTY_STATUS;
+	}
+	if (!force && access(path, F_OK) == 0 && !same_file(path, st->file)) {
+		snprintf(st->pending_save, sizeof st->pending_save, "%s", path);
+		st->mode = TUI_MODE_PROMPT;
+		st->prompt = TUI_PROMPT_SAVE_CONFIRM;
+		tui_state_status(st, 1, "%s exists: replace it? y = yes, any other key = no", path);
+		return TUI_DIRTY_STATUS;
+	}
+	if (bs_scenario_save_file(&st->sc, path, &err)) {
+		tui_state_status(st, 1, "not saved: %s", err.msg);
+		return TUI_DIRTY_STATUS;
+	}
+	snprintf(st->file, sizeof st->file, "%s", path);
+	tui_state_status(st, 0, "saved %s", path);
+	return TUI_DIRTY_STATUS | TUI_DIRTY_TABS;
+}
+
+unsigned tui_action_load(tui_state *st, const char *name, int is_preset)
+{
+	bs_scenario sc;
+	bs_error err;
+	bs_scenario_default(&sc);
+	if (!name || !name[0]) {
+		tui_state_status(st, 1, "nothing opened: no file name given");
+		return TUI_DIRTY_STATUS;
+	}
+	int rc = is_preset ? bs_scenario_load_preset(&sc, name, &err)
+			   : bs_scenario_load_file(&sc, name, &err);
+	if (!rc)
+		rc = bs_scenario_validate(&sc, &err);
+	if (rc) {
+		tui_state_status(st, 1, "not opened: %s", err.msg);
+		return TUI_DIRTY_STATUS;
+	}
+	if (!is_preset)
+		snprintf(st->file, sizeof st->file, "%s", name);
+	tui_state_set_scenario(st, &sc);
+	tui_state_status(st, 0, "opened %s %s%s", is_preset ? "preset" : "file", name,
+			 st->autorun || !st->stale ? "" : "  (r runs it)");
+	return TUI_DIRTY_ALL;
+}
+
+static void add_item(tui_state *st, const char *label, const char *path, int preset)
+{
+	if (st->menu_n >= TUI_MENU_MAX)
+		return;
+	tui_menu_item *it = &st->menu[st->menu_n++];
+	snprintf(it->label, sizeof it->label, "%s", label);
+	snprintf(it->path, sizeof it->path, "%s", path);
+	it->is_preset = preset;
+}
+
+static void on_preset(const char *name, const char *path, void *user)
+{
+	(void)path;
+	char label[96];
+	snprintf(label, sizeof label, "preset   %s", name);
+	add_item(user, label, name, 1);
+}
+
+static void on_example(const char *name, const char *path, void *user)
+{
+	char label[96];
+	snprintf(label, sizeof label, "example  %s", name);
+	add_item(user, label, path, 0);
+}
+
+void tui_action_menu_build(tui_state *st)
+{
+	st->menu_n = 0;
+	st->menu_sel = 0;
+	bs_datadir_list("presets", on_preset, st);
+	bs_datadir_list("examples/paper", on_example, st);
+	add_item(st, "file     type a path...", "", 0);
+}
+
+unsigned tui_action_export(tui_state *st, const char *dir)
+{
+	bs_error err;
+	char list[1024];
+	int n = 0;
+	if (!st->current) {
+		tui_state_status(st, 1, "nothing to export yet: r runs the scenario");
+		return TUI_DIRTY_STATUS;
+	}
+	if (!dir || !dir[0])
+		dir = ".";
+	snprintf(st->export_dir, sizeof st->export_dir, "%s", dir);
+	int rc = tui_export_run(st->current, dir, "bearingsim", list, sizeof list, &n, &err);
+	char abs[PATH_MAX];
+	const char *where = realpath(dir, abs) ? abs : dir;
+	if (rc) {
+		tui_state_status(st, 1, "export stopped after %d file(s): %s", n, err.msg);
+		return TUI_DIRTY_STATUS;
+	}
+	tui_state_status(st, 0, "exported %d files to %s%s", n, where,
+			 tui_export_has_figures() ? "" : " (metrics only: no figure support)");
+	return TUI_DIRTY_STATUS;
+}
+
+unsigned tui_action_pin(tui_state *st)
+{
+	if (!st->current) {
+		tui_state_status(st, 1, "nothing to pin yet: r runs the scenario");
+		return TUI_DIRTY_STATUS;
+	}
+	st->have_baseline = 1;
+	st->baseline = st->current->metrics;
+	const bs_scenario *sc = &st->current->scenario;
+	if (sc->defect.shape == BS_DEFECT_NONE)
+		snprintf(st->baseline_label, sizeof st->baseline_label, "normal bearing");
+	else
+		snprintf(st->baseline_label, sizeof st->baseline_label, "%s %g mm",
+			 bs_defect_shape_name(sc->defect.shape), sc->defect.length * 1e3);
+	tui_state_status(st, 0, "pinned %s as the baseline: readouts show the change", st->baseline_label);
+	return TUI_DIRTY_READOUTS | TUI_DIRTY_STATUS;
+}

@@ -1,0 +1,27 @@
+/*
+ * tui_export.h - one run's figures and metrics into a folder.
+ */
+#ifndef BS_TUI_EXPORT_H
+#define BS_TUI_EXPORT_H
+
+#include <stddef.h>
+#include "bearingsim/run.h"
+
+/*
+ * Create dir if needed (one level, or nested with parents), then write
+ *   dir/STEM.json        the metrics, as `bearingsim run --json` writes them
+ *   dir/STEM-*.png/.pdf  the figures (plot/figures.h), when available
+ * where STEM is stem.  Files are written atomically.  list gets the names
+ * written, separated by ", " (truncated to size).  Returns BS_OK, or
+ * BS_ERR_IO with err naming the path; files already written stay.
+ */
+int tui_export_run(const bs_result *r, const char *dir, const char *stem, char *list,
+		   size_t size, int *nfiles, bs_error *err);
+
+/* Write the metrics JSON of r to path atomically (as `run --json`). */
+int tui_export_json(const bs_result *r, const char *path, bs_error *err);
+
+/* 1 when this build can write figures (plot/figures.h was present). */
+int tui_export_has_figures(void);
+
+#endif /* BS_TUI_EXPORT_H */

@@ -1,0 +1,41 @@
+/*
+ * tui_readouts.h - the live readouts as lines of text: the paper's metrics
+ * of the current run (metric_table.h gives units and scales), their change
+ * against the pinned baseline, the fault frequencies and the sensitivity
+ * verdict.  Pure, so the batch mode prints exactly what the screen shows.
+ */
+#ifndef BS_TUI_READOUTS_H
+#define BS_TUI_READOUTS_H
+
+#include "tui/tui_state.h"
+
+#define TUI_READOUT_LINES 10
+
+typedef struct tui_text_line {
+	char text[256];   /* UTF-8, at most the requested width in columns */
+	int role;         /* enum tui_role */
+} tui_text_line;
+
+/* The metric keys shown, in order (metric_table.h keys). */
+extern const char *const tui_readout_keys[];
+
+/*
+ * Fill out[0..max-1] with the readout block for width columns (>= 30);
+ * returns the number of lines (TUI_READOUT_LINES when max allows).
+ * Line 0 is the heading.
+ */
+int tui_readouts_lines(const tui_state *st, int width, tui_text_line *out, int max);
+
+/*
+ * The sensitivity verdict for the current result into buf: the ensemble's
+ * verdict once ensembles are available, otherwise what is known without
+ * one (fixed-step rk4 with a defect is not converged; MODEL.md's chaotic
+ * range).  *warn gets 1 when the numbers should not be trusted as one
+ * value.
+ */
+void tui_readouts_verdict(const tui_state *st, char *buf, size_t size, int *warn);
+
+/* Change of now against base as text: "+12%", "-3.4%", "" when unknown. */
+void tui_readouts_delta(double now, double base, char *buf, size_t size);
+
+#endif /* BS_TUI_READOUTS_H */

@@ -1,0 +1,185 @@
+/* tui_state.c - the workbench's state and the results it owns. */
+#include "tui/tui_state.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void free_result(bs_result **r)
+{
+	if (*r) {
+		bs_result_done(*r);
+		free(*r);
+		*r = NULL;
+	}
+}
+
+void tui_state_init(tui_state *st, const bs_scenario *sc, int utf8)
+{
+	memset(st, 0, sizeof *st);
+	st->sc = *sc;
+	st->utf8 = utf8;
+	st->braille = utf8;
+	int row = 0;
+	int panel = tui_form_locate("defect.shape", &row);
+	st->panel = panel >= 0 ? panel : 0;
+	st->view = TUI_VIEW_WAVES;
+	st->teach_job = -1;
+	snprintf(st->export_dir, sizeof st->export_dir, "bearingsim-export");
+	st->dirty = TUI_DIRTY_ALL;
+}
+
+void tui_state_done(tui_state *st)
+{
+	free_result(&st->current);
+}
+
+const bs_param *tui_state_param(const tui_state *st)
+{
+	int np;
+	const tui_panel *pa = tui_form_panels(&np);
+	const tui_panel *p = &pa[st->panel];
+	if (!p->nrows)
+		return NULL;
+	int r = st->row[st->panel];
+	return p->rows[r < p->nrows ? r : p->nrows - 1];
+}
+
+void tui_state_status(tui_state *st, int warn, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(st->status, sizeof st->status, fmt, ap);
+	va_end(ap);
+	st->status_warn = warn;
+	st->dirty |= TUI_DIRTY_STATUS;
+}
+
+int tui_state_fresh(const tui_state *st)
+{
+	return st->current && !st->stale;
+}
+
+void tui_state_set_scenario(tui_state *st, const bs_scenario *sc)
+{
+	st->sc = *sc;
+	st->stale = !st->current || !tui_scenario_equal(&st->current->scenario, sc);
+	if (!st->stale)
+		return;
+	if (st->autorun)
+		st->want_run = 1;
+	st->dirty |= TUI_DIRTY_FORM | TUI_DIRTY_READOUTS | TUI_DIRTY_STATUS | TUI_DIRTY_TABS |
+		     TUI_DIRTY_PLOT;
+}
+
+/* 1 ok, 2 failed, 0 unknown: what is known of step i for the current scenario. */
+static int teach_known(const tui_state *st, int i)
+{
+	if (i < 0 || i >= TUI_TEACH_STEPS || !st->teach_have[i])
+		return 0;
+	bs_scenario want;
+	tui_teach_scenario(&st->sc, i, &want);
+	return tui_scenario_equal(&want, &st->teach_sc[i]) ? st->teach_have[i] : 0;
+}
+
+const bs_metrics *tui_state_teach_metrics(const tui_state *st, int i)
+{
+	return teach_known(st, i) == 1 ? &st->teach_metrics[i] : NULL;
+}
+
+int tui_state_teach_missing(const tui_state *st)
+{
+	/* The step on screen first, then the others in order. */
+	int cur = tui_teach_step_of(&st->sc);
+	if (cur >= 0 && !teach_known(st, cur))
+		return cur;
+	for (int i = 0; i < TUI_TEACH_STEPS; i++)
+		if (!teach_known(st, i))
+			return i;
+	return -1;
+}
+
+/* Remember the readouts of r if it is one of the teaching steps of sc. */
+static void teach_store(tui_state *st, const bs_result *r)
+{
+	for (int i = 0; i < TUI_TEACH_STEPS; i++) {
+		bs_scenario want;
+		tui_teach_scenario(&r->scenario, i, &want);
+		if (tui_scenario_equal(&want, &r->scenario)) {
+			st->teach_have[i] = 1;
+			st->teach_metrics[i] = r->metrics;
+			st->teach_sc[i] = r->scenario;
+			return;
+		}
+	}
+}
+
+unsigned tui_state_take_result(tui_state *st, tui_job_result *job)
+{
+	unsigned dirty = TUI_DIRTY_STATUS;
+	int mine = job->id == st->job_id;
+	if (job->ensemble) {
+		if (mine) {
+			st->running = 0;
+			st->progress = 0;
+		}
+		if (job->rc) {
+			if (mine)
+				tui_state_status(st, 1, "ensemble %s: %s",
+						 job->rc == BS_ERR_CANCELLED ? "cancelled" : "failed",
+						 job->err.msg[0] ? job->err.msg : bs_strerror(job->rc));
+			return dirty;
+		}
+		st->have_ens = 1;
+		st->ens_sc = job->scenario;
+		st->ens_members = job->members;
+		st->ens_sensitive = job->sensitive;
+		memcpy(st->ens_stat, job->stat, sizeof st->ens_stat);
+		snprintf(st->ens_worst, sizeof st->ens_worst, "%s", job->worst_key);
+		st->ens_worst_spread = job->worst_spread;
+		if (mine)
+			tui_state_status(st, job->sensitive, "ensemble of %d runs: %s", job->members,
+					 job->sensitive ? "SENSITIVE, single values mislead here"
+							: "not sensitive");
+		return dirty | TUI_DIRTY_READOUTS;
+	}
+	if (mine && !(job->rc == BS_OK && job->members > 1)) {
+		st->running = 0;
+		st->progress = 0;
+	}
+	if (job->tag >= 0 && job->tag == st->teach_job)
+		st->teach_job = -1;
+	if (job->rc) {
+		if (job->tag >= 0 && job->tag < TUI_TEACH_STEPS && job->rc != BS_ERR_CANCELLED) {
+			st->teach_have[job->tag] = 2; /* do not retry a failing step */
+			st->teach_sc[job->tag] = job->scenario;
+		}
+		if (mine)
+			tui_state_status(st, 1, "run %s: %s",
+					 job->rc == BS_ERR_CANCELLED ? "cancelled" : "failed",
+					 job->err.msg[0] ? job->err.msg : bs_strerror(job->rc));
+		tui_job_result_done(job);
+		return dirty;
+	}
+	bs_result *r = job->result;
+	job->result = NULL;
+	teach_store(st, r);
+	if (st->teach)
+		dirty |= TUI_DIRTY_FORM | TUI_DIRTY_HELPLINE;
+	if (mine || tui_scenario_equal(&r->scenario, &st->sc)) {
+		free_result(&st->current);
+		st->current = r;
+		st->stale = !tui_scenario_equal(&r->scenario, &st->sc);
+		st->last_wall = job->wall_seconds;
+		if (mine)
+			tui_state_status(st, 0, "run done in %.0f ms (%.0f ms CPU)%s%s",
+					 job->wall_seconds * 1e3, r->cpu_seconds * 1e3,
+					 st->stale ? "; settings changed since: r to run them" : "",
+					 job->members > 1 ? "; ensemble running" : "");
+		dirty |= TUI_DIRTY_READOUTS | TUI_DIRTY_PLOT | TUI_DIRTY_TABS;
+	} else {
+		free_result(&r);
+	}
+	return dirty;
+}

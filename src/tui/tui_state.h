@@ -1,0 +1,159 @@
+/*
+ * tui_state.h - everything the workbench shows, as plain data.
+ *
+ * Key handlers (tui_keys.h) change a tui_state and return what must be
+ * redrawn; the draw functions (tui_draw.h) only read it; the loop
+ * (tui_app.h, or tui_batch.h without a terminal) moves runs between the
+ * state and the worker.  Nothing here touches curses, so tests build a
+ * state, press keys and look at the fields.
+ */
+#ifndef BS_TUI_STATE_H
+#define BS_TUI_STATE_H
+
+#include "bearingsim/run.h"
+#include "tui/tui_form.h"
+#include "tui/tui_line.h"
+#include "tui/tui_teach.h"
+#include "tui/tui_worker.h"
+
+/* Regions of the screen, for "redraw only what changed". */
+enum tui_dirty {
+	TUI_DIRTY_TABS     = 1 << 0,
+	TUI_DIRTY_FORM     = 1 << 1,
+	TUI_DIRTY_READOUTS = 1 << 2,
+	TUI_DIRTY_PLOT     = 1 << 3,
+	TUI_DIRTY_HELPLINE = 1 << 4,
+	TUI_DIRTY_STATUS   = 1 << 5,
+	TUI_DIRTY_OVERLAY  = 1 << 6,
+	TUI_DIRTY_ALL      = (1 << 7) - 1
+};
+
+typedef enum tui_mode {
+	TUI_MODE_NORMAL = 0,
+	TUI_MODE_EDIT,        /* typing a field value */
+	TUI_MODE_PROMPT,      /* typing a path (save, export, load) */
+	TUI_MODE_MENU,        /* choosing a preset or file to load */
+	TUI_MODE_HELP,        /* the ? overlay */
+	TUI_MODE_COUNT
+} tui_mode;
+
+typedef enum tui_prompt {
+	TUI_PROMPT_SAVE = 0,
+	TUI_PROMPT_SAVE_CONFIRM, /* the file exists: y to replace it */
+	TUI_PROMPT_EXPORT,
+	TUI_PROMPT_LOAD
+} tui_prompt;
+
+typedef enum tui_view {
+	TUI_VIEW_WAVES = 0,   /* y and ÿ stacked */
+	TUI_VIEW_Y,
+	TUI_VIEW_ACC,
+	TUI_VIEW_ORBIT,
+	TUI_VIEW_ENVELOPE,
+	TUI_VIEW_SPECTRUM,    /* displacement spectrum */
+	TUI_VIEW_COUNT
+} tui_view;
+
+#define TUI_MENU_MAX 64
+#define TUI_PATH_MAX 1024
+
+typedef struct tui_menu_item {
+	char label[96];
+	char path[TUI_PATH_MAX];  /* preset name or file; "" = "type a path" */
+	int is_preset;
+} tui_menu_item;
+
+typedef struct tui_state {
+	bs_scenario sc;           /* what the form shows; always valid */
+	char file[TUI_PATH_MAX];  /* scenario file last loaded or saved, "" none */
+	int utf8;                 /* UTF-8 locale: µm, ÿ, braille */
+	int braille;              /* draw plots with braille dots */
+
+	int panel;                /* tui_form_panels() index */
+	int row[TUI_PANEL_MAX];   /* selected row of each panel */
+	int top[TUI_PANEL_MAX];   /* first visible row (scrolling) */
+
+	tui_mode mode;
+	tui_line line;            /* edit / prompt text */
+	int prompt;               /* tui_prompt */
+	char edit_error[BS_ERROR_MSG_MAX]; /* "" while the typed value is valid */
+	char pending_save[TUI_PATH_MAX];   /* path awaiting overwrite confirmation */
+	tui_menu_item menu[TUI_MENU_MAX];
+	int menu_n, menu_sel;
+	int help_top;             /* first line of the help overlay shown */
+
+	int view;                 /* tui_view */
+	int teach;                /* 1 in teaching mode */
+	int autorun;              /* 1: every accepted edit starts a run */
+	int ensemble;             /* ensemble members after each run; 0 = off */
+
+	/* The last ensemble summary, valid for the scenario it was run on. */
+	int have_ens;
+	bs_scenario ens_sc;
+	int ens_members, ens_sensitive;
+	bs_ensemble_stat ens_stat[TUI_ENS_METRICS];
+	char ens_worst[32];       /* metric that decides the verdict */
+	double ens_worst_spread;
+
+	bs_result *current;       /* last run of sc (or of an earlier sc); owned */
+	int stale;                /* 1 when sc changed since current was run */
+	int have_baseline;        /* 1 once a run was pinned */
+	bs_metrics baseline;      /* readouts of the pinned run */
+	char baseline_label[96];  /* what it was ("halfsine 0.5 mm") */
+	/* Teaching mode keeps only the readouts of each step, with the
+	 * scenario they belong to (valid while it matches the form's). */
+	int teach_have[TUI_TEACH_STEPS];
+	bs_metrics teach_metrics[TUI_TEACH_STEPS];
+	bs_scenario teach_sc[TUI_TEACH_STEPS];
+	int teach_job;            /* step being computed in the background, or -1 */
+
+	int want_run;             /* a run of sc was asked for (loop submits it) */
+	int want_cancel;          /* the running job should stop */
+	int running;              /* a job of ours is with the worker */
+	unsigned job_id;          /* id of the newest submitted job of sc */
+	double progress;          /* 0..1 of the running job */
+	double last_wall;         /* submit-to-result time of the last run, s */
+
+	char export_dir[TUI_PATH_MAX];
+	char status[512];         /* message on the status line */
+	int status_warn;          /* 1: show it as a warning */
+	unsigned dirty;           /* enum tui_dirty */
+	int quit;
+} tui_state;
+
+/* Defaults: sc, Defect panel, waveform view, auto-run off, everything dirty. */
+void tui_state_init(tui_state *st, const bs_scenario *sc, int utf8);
+
+/* Free all results. */
+void tui_state_done(tui_state *st);
+
+/* The parameter selected in the form. */
+const bs_param *tui_state_param(const tui_state *st);
+
+/* Show a message on the status line (printf-style). */
+void tui_state_status(tui_state *st, int warn, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+
+/*
+ * Replace the scenario after an accepted edit, load or teaching step:
+ * marks the result stale and, with auto-run on, asks for a run.
+ */
+void tui_state_set_scenario(tui_state *st, const bs_scenario *sc);
+
+/*
+ * Take a finished job (ownership of r->result passes to st, or it is
+ * freed when nobody needs it).  A run of the current scenario becomes
+ * current; teaching steps go into the cache.  Returns the dirty regions.
+ */
+unsigned tui_state_take_result(tui_state *st, tui_job_result *r);
+
+/* Readouts of teaching step i for the current scenario, or NULL. */
+const bs_metrics *tui_state_teach_metrics(const tui_state *st, int i);
+
+/* Index of the teaching step that still needs a run, or -1. */
+int tui_state_teach_missing(const tui_state *st);
+
+/* 1 when the current result belongs to the scenario in the form. */
+int tui_state_fresh(const tui_state *st);
+
+#endif /* BS_TUI_STATE_H */

@@ -1,0 +1,81 @@
+/*
+ * tui_teach.c - the defect-length story.  The readings follow the paper's
+ * section on defect length (reference/paper.txt, Figures 11-13): small
+ * defects give low overall vibration with clear ORDF peaks; from 0.25 to
+ * 1 mm the peaks grow faster than the RMS, so the crest factor rises; from
+ * 1 to 1.5 mm the RMS catches up and the crest factor falls; beyond that
+ * the ORDF lines give way to sidebands and the levels fall.  MODEL.md adds
+ * what the paper does not say: from about 0.5 mm (rectangular) and 1 mm
+ * (half-sine) the response is chaotic, so single PTP values mislead.
+ */
+#include "tui/tui_teach.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+const double tui_teach_lengths_mm[TUI_TEACH_STEPS] = { 0.05, 0.25, 0.5, 1, 1.5, 2, 2.3 };
+
+static const char *const story[TUI_TEACH_STEPS] = {
+	"incipient defect: overall vibration low, ORDF line clear",
+	"still small: ORDF peaks clear, RMS barely moves",
+	"peaks grow fast, RMS slowly: crest factor up",
+	"peak near its top (paper): impulses dominate",
+	"RMS rises, peaks stop growing: crest factor down (paper)",
+	"sidebands rise around ORDF: paper's levels peak here",
+	"largest defect: paper's PTP, RMS and envelope fall",
+};
+
+void tui_teach_scenario(const bs_scenario *sc, int step, bs_scenario *out)
+{
+	*out = *sc;
+	if (step < 0)
+		step = 0;
+	if (step >= TUI_TEACH_STEPS)
+		step = TUI_TEACH_STEPS - 1;
+	out->defect.length = tui_teach_lengths_mm[step] * 1e-3;
+	if (out->defect.shape == BS_DEFECT_NONE)
+		out->defect.shape = BS_DEFECT_HALFSINE;
+}
+
+int tui_teach_step_of(const bs_scenario *sc)
+{
+	for (int i = 0; i < TUI_TEACH_STEPS; i++)
+		if (fabs(sc->defect.length * 1e3 - tui_teach_lengths_mm[i]) < 1e-9)
+			return i;
+	return -1;
+}
+
+int tui_teach_chaotic(const bs_scenario *sc)
+{
+	double mm = sc->defect.length * 1e3;
+	if (sc->defect.shape == BS_DEFECT_RECTANGULAR)
+		return mm >= 0.5 - 1e-9;
+	if (sc->defect.shape == BS_DEFECT_HALFSINE)
+		return mm >= 1 - 1e-9;
+	return 0;
+}
+
+static const char *trend(double now, double before)
+{
+	if (!(before > 0) || !isfinite(now))
+		return "";
+	double r = now / before;
+	return r > 1.05 ? " up" : r < 0.95 ? " down" : " flat";
+}
+
+void tui_teach_explain(const bs_scenario *sc, int step, const bs_metrics *m,
+		       const bs_metrics *prev, char *buf, size_t size)
+{
+	if (step < 0 || step >= TUI_TEACH_STEPS) {
+		snprintf(buf, size, "Ld is not one of the paper's lengths: use [ and ] to step");
+		return;
+	}
+	char moved[96] = "";
+	if (m && prev)
+		snprintf(moved, sizeof moved, "; here RMS%s, crest%s",
+			 trend(m->ay.rms, prev->ay.rms), trend(m->ay.crest, prev->ay.crest));
+	snprintf(buf, size, "Ld %g mm: %s%s%s", tui_teach_lengths_mm[step], story[step], moved,
+		 tui_teach_chaotic(sc) ? " (chaotic here: PTP unreliable, trust RMS/envelope)"
+				       : "");
+}

@@ -1,0 +1,375 @@
+/* tui_view.c - screen content from the state (see tui_view.h). */
+#include "tui/tui_view.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "io/display_units.h"
+#include "tui/tui_keys.h"
+#include "tui/tui_plot.h"
+#include "tui/tui_text.h"
+
+static void set_line(tui_form_line *l, const char *text, int width, int role)
+{
+	tui_text_fit(l->line.text, sizeof l->line.text, text, width, 0);
+	l->line.role = role;
+	l->hl_start = l->hl_len = 0;
+}
+
+const char *tui_view_tab(int i, int *count)
+{
+	int n;
+	const tui_panel *p = tui_form_panels(&n);
+	if (count)
+		*count = n;
+	return i >= 0 && i < n ? p[i].title : "";
+}
+
+void tui_view_tab_extra(const tui_state *st, char *buf, size_t size)
+{
+	snprintf(buf, size, "%sauto-run %s", st->teach ? "TEACHING  " : "",
+		 st->autorun ? "ON" : "off");
+}
+
+int tui_view_form(const tui_state *st, int width, int height, tui_form_line *out)
+{
+	if (st->teach)
+		return tui_view_teach(st, width, height, out);
+	int np;
+	const tui_panel *pa = tui_form_panels(&np);
+	const tui_panel *p = &pa[st->panel];
+	int sel = st->row[st->panel];
+	int top = sel - height + 1 > 0 ? sel - height + 1 : 0;
+	int n = 0;
+	int vw = width - 22 > 12 ? 12 + (width - 34 > 0 ? (width - 34) / 2 : 0) : width - 22;
+	int lw = width - vw - 3;
+	if (lw < 6)
+		lw = 6;
+	for (int r = top; r < p->nrows && n < height; r++, n++) {
+		const bs_param *pr = p->rows[r];
+		char label[64], lab[96], val[TUI_LINE_MAX + 8], fv[TUI_LINE_MAX + 64];
+		char text[TUI_LINE_MAX + 256];
+		int selected = r == sel;
+		tui_form_label(pr, label, sizeof label);
+		tui_text_fit(lab, sizeof lab, label, lw, 0);
+		int editing = selected && st->mode == TUI_MODE_EDIT;
+		if (editing)
+			snprintf(val, sizeof val, "%s", st->line.text);
+		else
+			tui_form_value(&st->sc, pr, st->utf8, val, sizeof val);
+		tui_text_fit(fv, sizeof fv, val, vw, editing);
+		if (editing)
+			tui_text_fit(fv, sizeof fv, val, vw, 0);
+		snprintf(text, sizeof text, "%s%s %s", selected ? (st->utf8 ? "\xe2\x96\xb8" : ">") : " ",
+			 lab, fv);
+		set_line(&out[n], text, width, selected ? TUI_ROLE_SELECT : TUI_ROLE_TEXT);
+		if (editing) {
+			if (st->edit_error[0])
+				out[n].line.role = TUI_ROLE_WARN;
+			/* Cursor: the column after the typed text (or on the char). */
+			out[n].hl_start = 1 + lw + 1 + (int)st->line.cursor;
+			out[n].hl_len = 1;
+			if (out[n].hl_start >= width)
+				out[n].hl_start = width - 1;
+		}
+	}
+	for (; n < height; n++)
+		set_line(&out[n], "", width, TUI_ROLE_TEXT);
+	return n;
+}
+
+int tui_view_teach(const tui_state *st, int width, int height, tui_form_line *out)
+{
+	int n = 0;
+	char text[320];
+	int utf8 = st->utf8;
+	const char *shape = bs_defect_shape_name(st->sc.defect.shape);
+	snprintf(text, sizeof text, "Defect-length study, %s", shape);
+	if (n < height)
+		set_line(&out[n++], text, width, TUI_ROLE_TITLE);
+	snprintf(text, sizeof text, " Ld mm   env %-6s RMS %s  crest", bs_display_unit("m/s^2", utf8),
+		 utf8 ? "\xc3\xbf" : "y''");
+	if (n < height)
+		set_line(&out[n++], text, width, TUI_ROLE_DIM);
+	int cur = tui_teach_step_of(&st->sc);
+	double env[TUI_TEACH_STEPS], rms[TUI_TEACH_STEPS], cf[TUI_TEACH_STEPS];
+	for (int i = 0; i < TUI_TEACH_STEPS; i++) {
+		const bs_metrics *m = tui_state_teach_metrics(st, i);
+		env[i] = m ? m->env_line : NAN;
+		rms[i] = m ? m->ay.rms : NAN;
+		cf[i] = m ? m->ay.crest : NAN;
+		bs_scenario sc;
+		tui_teach_scenario(&st->sc, i, &sc);
+		int chaotic = tui_teach_chaotic(&sc);
+		if (m)
+			snprintf(text, sizeof text, "%s%-5g  %9.4g %8.4g %6.3g%s",
+				 i == cur ? (utf8 ? "\xe2\x96\xb8" : ">") : " ",
+				 tui_teach_lengths_mm[i], env[i], rms[i], cf[i], chaotic ? " ~" : "");
+		else
+			snprintf(text, sizeof text, "%s%-5g  %9s", i == cur ? (utf8 ? "\xe2\x96\xb8" : ">") : " ",
+				 tui_teach_lengths_mm[i], st->teach_job == i ? "running" : "...");
+		if (n < height)
+			set_line(&out[n++], text, width,
+				 i == cur ? TUI_ROLE_SELECT : chaotic ? TUI_ROLE_WARN : TUI_ROLE_TEXT);
+	}
+	char s1[64], s2[64], s3[64];
+	tui_sparkline(env, TUI_TEACH_STEPS, utf8, s1, sizeof s1);
+	tui_sparkline(rms, TUI_TEACH_STEPS, utf8, s2, sizeof s2);
+	tui_sparkline(cf, TUI_TEACH_STEPS, utf8, s3, sizeof s3);
+	snprintf(text, sizeof text, " env %s RMS %s CF %s", s1, s2, s3);
+	if (n < height)
+		set_line(&out[n++], text, width, TUI_ROLE_SERIES1);
+	if (n < height)
+		set_line(&out[n++], " ~ chaotic: one run, one sample", width, TUI_ROLE_DIM);
+	for (; n < height; n++)
+		set_line(&out[n], "", width, TUI_ROLE_TEXT);
+	return n;
+}
+
+static const char *prompt_label(int prompt)
+{
+	switch (prompt) {
+	case TUI_PROMPT_SAVE: return "Save scenario to: ";
+	case TUI_PROMPT_EXPORT: return "Export into folder: ";
+	case TUI_PROMPT_LOAD: return "Open scenario file: ";
+	default: return "";
+	}
+}
+
+void tui_view_helpline(const tui_state *st, int width, tui_form_line *out)
+{
+	char text[1400];
+	const bs_param *p = tui_state_param(st);
+	out->hl_start = out->hl_len = 0;
+	if (st->mode == TUI_MODE_PROMPT && st->prompt != TUI_PROMPT_SAVE_CONFIRM) {
+		const char *lab = prompt_label(st->prompt);
+		snprintf(text, sizeof text, "%s%s", lab, st->line.text);
+		set_line(out, text, width, TUI_ROLE_HIGHLIGHT);
+		out->hl_start = tui_text_width(lab) + (int)st->line.cursor;
+		out->hl_len = 1;
+		if (out->hl_start >= width)
+			out->hl_start = width - 1;
+		return;
+	}
+	if (st->mode == TUI_MODE_EDIT && st->edit_error[0]) {
+		snprintf(text, sizeof text, "! %s", st->edit_error);
+		set_line(out, text, width, TUI_ROLE_WARN);
+		return;
+	}
+	if (st->teach && st->mode == TUI_MODE_NORMAL) {
+		int step = tui_teach_step_of(&st->sc);
+		const bs_metrics *m = tui_state_teach_metrics(st, step);
+		const bs_metrics *prev = step > 0 ? tui_state_teach_metrics(st, step - 1) : NULL;
+		tui_teach_explain(&st->sc, step, m, prev, text, sizeof text);
+		set_line(out, text, width, TUI_ROLE_HIGHLIGHT);
+		return;
+	}
+	if (!p) {
+		set_line(out, "", width, TUI_ROLE_TEXT);
+		return;
+	}
+	char range[160];
+	bs_param_format_range(p, range, sizeof range);
+	if (st->mode == TUI_MODE_EDIT)
+		snprintf(text, sizeof text, "%s: %s. Enter applies, Esc/Ctrl-G cancels", p->key, range);
+	else
+		snprintf(text, sizeof text, "%s (%s): %s", p->key, range, p->help);
+	set_line(out, text, width, TUI_ROLE_DIM);
+}
+
+void tui_view_status(const tui_state *st, int width, tui_text_line *out)
+{
+	char left[700], text[1024];
+	const char *hints;
+	switch (st->mode) {
+	case TUI_MODE_EDIT:
+		hints = "Enter apply  Esc/^G cancel";
+		break;
+	case TUI_MODE_PROMPT:
+		hints = st->prompt == TUI_PROMPT_SAVE_CONFIRM ? "y replace  n keep"
+							       : "Enter ok  Esc/^G cancel  ^U clear";
+		break;
+	case TUI_MODE_MENU:
+		hints = "Enter open  Esc/q close";
+		break;
+	case TUI_MODE_HELP:
+		hints = "q/? close";
+		break;
+	default:
+		hints = st->teach ? "Left/Right step  t leave  ? help  q quit"
+				  : "r run  v view  t teach  x export  ? help  q quit";
+	}
+	out->role = st->status_warn ? TUI_ROLE_WARN : TUI_ROLE_TEXT;
+	if (st->running) {
+		int bw = 20;
+		char bar[3 * 24 + 1];
+		size_t len = 0;
+		int fill = (int)lround(st->progress * bw);
+		bar[0] = '\0';
+		for (int i = 0; i < bw; i++) {
+			if (st->utf8)
+				tui_text_put_cp(bar, sizeof bar, &len, i < fill ? 0x2588 : 0x2591);
+			else if (len + 1 < sizeof bar) {
+				bar[len++] = i < fill ? '#' : '.';
+				bar[len] = '\0';
+			}
+		}
+		snprintf(left, sizeof left, "running %s %3.0f%%  c cancels", bar, st->progress * 100);
+		out->role = TUI_ROLE_HIGHLIGHT;
+	} else {
+		snprintf(left, sizeof left, "%s", st->status);
+	}
+	int hw = tui_text_width(hints);
+	int lw = tui_text_width(left);
+	if (lw + 2 + hw <= width) {
+		char fl[800];
+		tui_text_fit(fl, sizeof fl, left, width - hw, 0);
+		snprintf(text, sizeof text, "%s%s", fl, hints);
+	} else {
+		snprintf(text, sizeof text, "%s", left);
+	}
+	tui_text_fit(out->text, sizeof out->text, text, width, 0);
+}
+
+const char *tui_view_name(int view)
+{
+	static const char *const names[TUI_VIEW_COUNT] = {
+		"y and y'' waveforms", "y waveform", "y'' waveform", "orbit",
+		"envelope spectrum", "displacement spectrum"
+	};
+	return view >= 0 && view < TUI_VIEW_COUNT ? names[view] : "";
+}
+
+/* Sample range of the waveform span (plot prefs) inside the trace. */
+static void span(const bs_result *r, size_t *i0, size_t *n)
+{
+	const bs_trace *tr = &r->trace;
+	double a = (r->scenario.plot.waveform_start - tr->t0) * tr->fs;
+	double b = (r->scenario.plot.waveform_end - tr->t0) * tr->fs;
+	if (a < 0)
+		a = 0;
+	if (b > (double)tr->n)
+		b = (double)tr->n;
+	if (b - a < 2) {
+		a = 0;
+		b = (double)tr->n;
+	}
+	*i0 = (size_t)a;
+	*n = (size_t)b - *i0;
+}
+
+static void plot_wave(const tui_state *st, tui_grid *g, int y, int h, int acc, int role)
+{
+	const bs_result *r = st->current;
+	size_t i0, n;
+	span(r, &i0, &n);
+	char title[128];
+	if (acc)
+		snprintf(title, sizeof title, "%s (%s) vs t (s)", st->utf8 ? "\xc3\xbf" : "y''",
+			 bs_display_unit("m/s^2", st->utf8));
+	else
+		snprintf(title, sizeof title, "y (%s) vs t (s)", bs_display_unit("um", st->utf8));
+	const double *v = acc ? r->trace.ay : r->trace.y;
+	tui_plot_waveform(g, 1, y, g->w - 1, h, title, bs_trace_time(&r->trace, i0), r->trace.fs,
+			  v + i0, n, acc ? 1 : 1e6, role);
+}
+
+static void plot_spec(const tui_state *st, tui_grid *g, int y, int h, int env)
+{
+	const bs_result *r = st->current;
+	const bs_spectrum *sp = env ? &r->env : &r->disp;
+	bs_marker mk[32];
+	const char *name = r->scenario.defect.shape == BS_DEFECT_NONE ? "VCF" : "BPFO";
+	size_t nm = bs_markers_for(r->derived.freq.bpfo, name, r->scenario.plot.harmonics,
+				   r->scenario.plot.max_frequency, mk, 32);
+	char title[128];
+	if (env)
+		snprintf(title, sizeof title, "envelope of %s (%s) vs f (Hz)",
+			 st->utf8 ? "\xc3\xbf" : "y''", bs_display_unit("m/s^2", st->utf8));
+	else
+		snprintf(title, sizeof title, "y spectrum (%s) vs f (Hz)",
+			 bs_display_unit("um", st->utf8));
+	tui_plot_spectrum(g, 1, y, g->w - 1, h, title, sp->amp, sp->n, sp->df,
+			  r->scenario.plot.max_frequency, env ? 1 : 1e6, mk, nm, TUI_ROLE_SERIES1);
+}
+
+void tui_view_plot(const tui_state *st, tui_grid *g)
+{
+	tui_grid_clear(g);
+	/* Column 0 is the separator from the left-hand panels. */
+	for (int y = 0; y < g->h; y++)
+		tui_grid_text(g, 0, y, g->utf8 ? "\xe2\x94\x82" : "|", TUI_ROLE_GRID);
+	if (!st->current) {
+		const char *msg = st->running ? "running..." : "no run yet: press r";
+		tui_grid_text(g, (g->w - tui_text_width(msg)) / 2, g->h / 2, msg, TUI_ROLE_DIM);
+		return;
+	}
+	int half = g->h / 2;
+	if (st->teach) {
+		plot_wave(st, g, 0, half, 1, TUI_ROLE_SERIES2);
+		plot_spec(st, g, half, g->h - half, 1);
+		return;
+	}
+	switch (st->view) {
+	case TUI_VIEW_WAVES:
+		plot_wave(st, g, 0, half, 0, TUI_ROLE_SERIES1);
+		plot_wave(st, g, half, g->h - half, 1, TUI_ROLE_SERIES2);
+		break;
+	case TUI_VIEW_Y:
+		plot_wave(st, g, 0, g->h, 0, TUI_ROLE_SERIES1);
+		break;
+	case TUI_VIEW_ACC:
+		plot_wave(st, g, 0, g->h, 1, TUI_ROLE_SERIES2);
+		break;
+	case TUI_VIEW_ORBIT: {
+		char title[96];
+		snprintf(title, sizeof title, "orbit: y vs x (%s)", bs_display_unit("um", st->utf8));
+		tui_plot_orbit(g, 1, 0, g->w - 1, g->h, title, st->current->trace.x,
+			       st->current->trace.y, st->current->trace.n, 1e6, TUI_ROLE_SERIES1);
+		break;
+	}
+	case TUI_VIEW_ENVELOPE:
+		plot_spec(st, g, 0, g->h, 1);
+		break;
+	default:
+		plot_spec(st, g, 0, g->h, 0);
+		break;
+	}
+	if (st->stale) {
+		const char *msg = " stale: r runs the new settings ";
+		tui_grid_text(g, g->w - tui_text_width(msg), g->h - 1, msg, TUI_ROLE_WARN);
+	}
+}
+
+int tui_view_overlay(const tui_state *st, int width, tui_text_line *out, int max, int *sel)
+{
+	*sel = -1;
+	if (st->mode == TUI_MODE_MENU) {
+		int n = 0;
+		if (n < max) {
+			tui_text_fit(out[n].text, sizeof out[n].text, "Open a preset, an example or a file",
+				     width, 0);
+			out[n++].role = TUI_ROLE_TITLE;
+		}
+		for (int i = 0; i < st->menu_n && n < max; i++) {
+			char t[160];
+			snprintf(t, sizeof t, " %s", st->menu[i].label);
+			tui_text_fit(out[n].text, sizeof out[n].text, t, width, 0);
+			out[n].role = TUI_ROLE_TEXT;
+			if (i == st->menu_sel)
+				*sel = n;
+			n++;
+		}
+		return n;
+	}
+	tui_text_line all[96];
+	int total = tui_help_lines(all, 96, width);
+	int top = st->help_top < total ? st->help_top : total - 1;
+	if (top < 0)
+		top = 0;
+	int n = 0;
+	for (int i = top; i < total && n < max; i++)
+		out[n++] = all[i];
+	return n;
+}

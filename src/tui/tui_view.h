@@ -1,0 +1,57 @@
+/*
+ * tui_view.h - what each region of the screen shows, as text lines and a
+ * plot grid, computed from the state alone.  The curses layer (tui_draw.h)
+ * copies these into windows; the batch mode prints them; tests read them.
+ */
+#ifndef BS_TUI_VIEW_H
+#define BS_TUI_VIEW_H
+
+#include "tui/tui_grid.h"
+#include "tui/tui_readouts.h"
+#include "tui/tui_state.h"
+
+/* A line of the form with the columns of a highlighted span (the cursor). */
+typedef struct tui_form_line {
+	tui_text_line line;
+	int hl_start, hl_len; /* columns to show in reverse video; len 0 = none */
+} tui_form_line;
+
+/*
+ * The form of the current panel (or the teaching table in teaching mode):
+ * height lines of width columns, scrolled so the selected row shows.
+ * Returns the number of lines.
+ */
+int tui_view_form(const tui_state *st, int width, int height, tui_form_line *out);
+
+/* The teaching-mode table (used by tui_view_form). */
+int tui_view_teach(const tui_state *st, int width, int height, tui_form_line *out);
+
+/* Tab titles and which is current, for the tab bar. */
+const char *tui_view_tab(int i, int *count);
+
+/* Right end of the tab bar: auto-run, teaching, file ("auto-run off"). */
+void tui_view_tab_extra(const tui_state *st, char *buf, size_t size);
+
+/*
+ * The help line: the selected field's key, range and help; the edit error;
+ * the prompt being typed (with hl_start and hl_len for the cursor); the
+ * teaching explanation.
+ */
+void tui_view_helpline(const tui_state *st, int width, tui_form_line *out);
+
+/* The status line: progress bar or last message, then key hints. */
+void tui_view_status(const tui_state *st, int width, tui_text_line *out);
+
+/* Title of a view ("y and y'' waveforms"), for the help and the batch mode. */
+const char *tui_view_name(int view);
+
+/* Draw the current view (or the teaching plots) of st into g (cleared first). */
+void tui_view_plot(const tui_state *st, tui_grid *g);
+
+/*
+ * Lines of the open menu or the help overlay (width columns); *sel gets
+ * the highlighted line or -1.  Returns the number of lines.
+ */
+int tui_view_overlay(const tui_state *st, int width, tui_text_line *out, int max, int *sel);
+
+#endif /* BS_TUI_VIEW_H */
