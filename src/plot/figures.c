@@ -57,13 +57,26 @@ static const char *kind_title(const char *kind)
 	return "Report";
 }
 
-static const char *method_text(int method)
+/* The scheme in a few words, with its step or tolerance. */
+static void method_text(const bs_scenario *sc, char *buf, size_t size)
 {
-	switch (method) {
-	case BS_METHOD_RK4: return "classic RK4 (as the paper)";
-	case BS_METHOD_RK4_ALIGNED: return "classic RK4, defect-edge-aligned steps";
-	case BS_METHOD_DP54: return "adaptive Dormand\u2013Prince 5(4)";
-	default: return bs_method_name(method);
+	char v[48];
+	switch (sc->solver.method) {
+	case BS_METHOD_RK4:
+		snprintf(buf, size, "classic RK4, step %s \u00b5s (as the paper)",
+			 bs_fig_number(sc->solver.step * 1e6, v, sizeof v));
+		break;
+	case BS_METHOD_RK4_ALIGNED:
+		snprintf(buf, size, "classic RK4, edge-aligned steps \u2264 %s \u00b5s",
+			 bs_fig_number(sc->solver.step * 1e6, v, sizeof v));
+		break;
+	case BS_METHOD_DP54:
+		snprintf(buf, size, "Dormand\u2013Prince 5(4), rtol %s",
+			 bs_fig_number(sc->solver.rtol, v, sizeof v));
+		break;
+	default:
+		snprintf(buf, size, "%s", bs_method_name(sc->solver.method));
+		break;
 	}
 }
 
@@ -79,19 +92,17 @@ static void report_subtitle(const bs_result *r, char *buf, size_t size)
 	bs_fig_number(m->ay.kurtosis, d, sizeof d);
 	bs_fig_number(m->disp_line * 1e6, e, sizeof e);
 	bs_fig_number(m->env_line, g, sizeof g);
-	char win0[32], win1[32], dt[32];
+	char win0[32], win1[32], method[128];
 	bs_fig_number(r->trace.t0, win0, sizeof win0);
 	bs_fig_number(sc->solver.duration, win1, sizeof win1);
-	bs_fig_number(sc->solver.step * 1e6, dt, sizeof dt);
+	method_text(sc, method, sizeof method);
 	/* A cut line is still a readable line: truncation is fine here. */
 	int len = snprintf(buf, size,
 		 "PTP y = %s \u00b5m  \u00b7  PTP \u00ff = %s m/s\u00b2  \u00b7  RMS \u00ff = %s m/s\u00b2"
 		 "  \u00b7  kurtosis \u00ff = %s\n"
-		 "Line at %.2f Hz: spectrum %s \u00b5m, envelope %s m/s\u00b2  \u00b7  %s, %s %s \u00b5s"
-		 "  \u00b7  window %s\u2013%s s at %g kHz",
-		 a, b, c, d, m->line_frequency, e, g, method_text(sc->solver.method),
-		 sc->solver.method == BS_METHOD_DP54 ? "first step" : "step", dt, win0, win1,
-		 r->trace.fs / 1e3);
+		 "Line at %.2f Hz: spectrum %s \u00b5m, envelope %s m/s\u00b2  \u00b7  %s"
+		 "  \u00b7  window %s\u2013%s s, %g kHz",
+		 a, b, c, d, m->line_frequency, e, g, method, win0, win1, r->trace.fs / 1e3);
 	(void)len;
 }
 

@@ -45,8 +45,41 @@ static bs_line run_line(const bs_fig *f, size_t i, size_t n)
 	return l;
 }
 
+/* What a panel shows of each run, for placing the legend where data are not. */
+enum shown { SHOW_ORBIT, SHOW_Y, SHOW_AY, SHOW_DISP, SHOW_ENV };
+
+/* Samples of the runs (at most about 4000 each) that fall inside box. */
+static long hidden(const bs_axes *ax, const bs_result *const *runs, size_t n, int what,
+		   const double box[4])
+{
+	long count = 0;
+	for (size_t i = 0; i < n; i++) {
+		const bs_trace *tr = &runs[i]->trace;
+		const bs_spectrum *sp = what == SHOW_ENV ? &runs[i]->env : &runs[i]->disp;
+		size_t len = what >= SHOW_DISP ? sp->n : tr->n;
+		size_t stride = len / 4000 + 1;
+		for (size_t k = 1; k < len; k += stride) {
+			double x, y;
+			switch (what) {
+			case SHOW_ORBIT: x = tr->x[k] * UM; y = tr->y[k] * UM; break;
+			case SHOW_Y: x = bs_trace_time(tr, k); y = tr->y[k] * UM; break;
+			case SHOW_AY: x = bs_trace_time(tr, k); y = tr->ay[k]; break;
+			case SHOW_DISP: x = (double)k * sp->df; y = sp->amp[k] * UM; break;
+			default: x = (double)k * sp->df; y = sp->amp[k]; break;
+			}
+			double px = bs_axes_px(ax, x), py = bs_axes_py(ax, y);
+			/* a spectrum line hides what is under it down to zero */
+			int below = what >= SHOW_DISP && py <= box[1] + box[3];
+			if (px >= box[0] && px <= box[0] + box[2] &&
+			    ((py >= box[1] && py <= box[1] + box[3]) || below))
+				count++;
+		}
+	}
+	return count;
+}
+
 static void legend(const bs_fig *f, const bs_axes *ax, const bs_result *const *runs,
-		   const char *const *labels, size_t n, int corner)
+		   const char *const *labels, size_t n, int what)
 {
 	if (n < 2)
 		return;
@@ -58,7 +91,33 @@ static void legend(const bs_fig *f, const bs_axes *ax, const bs_result *const *r
 		items[i].label = run_label(runs, labels, i, names[i], sizeof names[i]);
 		items[i].line = run_line(f, i, n);
 	}
-	bs_plot_legend(ax, items, m, corner);
+	/* The corner that hides the fewest samples; ties go to the top right. */
+	static const int order[] = { BS_CORNER_NE, BS_CORNER_NW, BS_CORNER_SE, BS_CORNER_SW };
+	int best = BS_CORNER_NE;
+	long least = -1;
+	for (size_t c = 0; c < 4; c++) {
+		double box[4];
+		bs_legend_box(ax, items, m, order[c], box);
+		long h = hidden(ax, runs, n, what, box);
+		if (least < 0 || h < least) {
+			least = h;
+			best = order[c];
+		}
+	}
+	bs_plot_legend(ax, items, m, best);
+}
+
+/* Order to draw runs in: the largest first, so small ones stay visible on top. */
+static void draw_order(const double *size, size_t n, size_t *order)
+{
+	for (size_t i = 0; i < n; i++)
+		order[i] = i;
+	for (size_t i = 1; i < n; i++)
+		for (size_t j = i; j > 0 && size[order[j]] > size[order[j - 1]]; j--) {
+			size_t t = order[j];
+			order[j] = order[j - 1];
+			order[j - 1] = t;
+		}
 }
 
 /* Use the short label when the long one would not fit along the y axis. */
@@ -92,12 +151,18 @@ void bs_panel_orbit(bs_fig *f, double x, double y, double w, double h,
 	bs_axes_layout(&ax);
 	fit_ylabel(&ax, "y (\u00b5m)");
 	bs_axes_draw_grid(&ax);
-	for (size_t i = 0; i < n; i++) {
+	double size[BS_THEME_SERIES_MAX + 1] = { 0 };
+	size_t order[BS_THEME_SERIES_MAX + 1];
+	for (size_t i = 0; i < n; i++)
+		size[i] = runs[i]->metrics.y.ptp + runs[i]->metrics.x.ptp;
+	draw_order(size, n, order);
+	for (size_t j = 0; j < n; j++) {
+		size_t i = order[j];
 		bs_line l = run_line(f, i, n);
 		bs_plot_xy(&ax, runs[i]->trace.x, runs[i]->trace.y, runs[i]->trace.n, UM, UM, &l);
 	}
 	bs_axes_draw_frame(&ax);
-	legend(f, &ax, runs, labels, n, BS_CORNER_NE);
+	legend(f, &ax, runs, labels, n, SHOW_ORBIT);
 }
 
 /* Sample range [k0, k1] of trace tr inside [t0, t1]. */
@@ -162,7 +227,13 @@ void bs_panel_waveforms(bs_fig *f, double x, double y, double w, double h,
 	for (int p = 0; p < 2; p++) {
 		bs_axes *ax = pair[p];
 		bs_axes_draw_grid(ax);
-		for (size_t i = 0; i < n; i++) {
+		double size[BS_THEME_SERIES_MAX + 1] = { 0 };
+		size_t order[BS_THEME_SERIES_MAX + 1];
+		for (size_t i = 0; i < n; i++)
+			size[i] = p ? runs[i]->metrics.ay.ptp : runs[i]->metrics.y.ptp;
+		draw_order(size, n, order);
+		for (size_t j = 0; j < n; j++) {
+			size_t i = order[j];
 			const bs_trace *tr = &runs[i]->trace;
 			bs_line l = run_line(f, i, n);
 			bs_plot_uniform(ax, tr->t0, 1.0 / tr->fs, p ? tr->ay : tr->y, tr->n,
@@ -170,7 +241,7 @@ void bs_panel_waveforms(bs_fig *f, double x, double y, double w, double h,
 		}
 		bs_axes_draw_frame(ax);
 	}
-	legend(f, &top, runs, labels, n, BS_CORNER_NE);
+	legend(f, &top, runs, labels, n, SHOW_Y);
 }
 
 /* The marker families f->markers asks for (BPFO when none), into fam. */
@@ -229,7 +300,11 @@ static void draw_markers(bs_fig *f, bs_axes *ax, const bs_result *const *runs, s
 	for (size_t i = 0; i < nf; i++) {
 		nm[i] = fam[i].skip ? 0 : bs_markers_for(fam[i].f0, fam[i].name, fam[i].harmonics,
 							 fhi, mk[i], 32);
-		line[i] = bs_line_solid(fam[i].main ? &th->marker : &th->highlight, 0.75);
+		/* In a comparison every series colour may be taken: neutral markers. */
+		bs_rgba neutral = th->axis;
+		neutral.a = 0.55;
+		line[i] = bs_line_solid(nruns > 1 ? &neutral : fam[i].main ? &th->marker :
+					&th->highlight, 0.75);
 		line[i].ndash = 2;
 		memcpy(line[i].dash, fam[i].main ? main_dash : other_dash, sizeof main_dash);
 		bs_plot_marker_lines(ax, mk[i], nm[i], &line[i]);
@@ -278,7 +353,17 @@ void bs_panel_spectrum(bs_fig *f, double x, double y, double w, double h,
 	fit_ylabel(&ax, env ? "Env. \u00ff (m/s\u00b2)" : "y (\u00b5m)");
 	bs_axes_draw_grid(&ax);
 	draw_markers(f, &ax, runs, n, fhi);
+	double size[BS_THEME_SERIES_MAX + 1] = { 0 };
+	size_t order[BS_THEME_SERIES_MAX + 1];
 	for (size_t i = 0; i < n; i++) {
+		const bs_spectrum *sp = env ? &runs[i]->env : &runs[i]->disp;
+		size[i] = 0;
+		for (size_t k = 1; k < sp->n && (double)k * sp->df <= fhi; k++)
+			size[i] = fmax(size[i], sp->amp[k]);
+	}
+	draw_order(size, n, order);
+	for (size_t j = 0; j < n; j++) {
+		size_t i = order[j];
 		const bs_spectrum *sp = env ? &runs[i]->env : &runs[i]->disp;
 		if (sp->n < 2)
 			continue;
@@ -287,5 +372,5 @@ void bs_panel_spectrum(bs_fig *f, double x, double y, double w, double h,
 		bs_plot_uniform(&ax, sp->df, sp->df, sp->amp + 1, sp->n - 1, scale, &l);
 	}
 	bs_axes_draw_frame(&ax);
-	legend(f, &ax, runs, labels, n, BS_CORNER_NE);
+	legend(f, &ax, runs, labels, n, env ? SHOW_ENV : SHOW_DISP);
 }

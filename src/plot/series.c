@@ -304,22 +304,34 @@ void bs_plot_markers(bs_axes *ax, const bs_marker *m, size_t n, const bs_line *l
 		bs_plot_marker_label(ax, &m[i], &l->color);
 }
 
+void bs_legend_box(const bs_axes *ax, const bs_legend_item *items, size_t n, int corner,
+		   double box[4])
+{
+	const bs_style *st = ax->st;
+	double fs = st->font_small, pad = st->pad, sample = 16.0;
+	double row = fs * 1.45, widest = 0;
+	for (size_t i = 0; i < n; i++)
+		widest = fmax(widest, bs_text_width(ax->cr, st, fs, 0, items[i].label, NULL));
+	double bw = pad + sample + pad + widest + pad, bh = pad * 0.6 + row * (double)n + pad * 0.4;
+	double inset = 4.0;
+	box[0] = (corner == BS_CORNER_NW || corner == BS_CORNER_SW) ?
+		ax->x0 + inset : ax->x0 + ax->w - inset - bw;
+	box[1] = (corner == BS_CORNER_SE || corner == BS_CORNER_SW) ?
+		ax->y0 + ax->h - inset - bh : ax->y0 + inset;
+	box[2] = bw;
+	box[3] = bh;
+}
+
 void bs_plot_legend(const bs_axes *ax, const bs_legend_item *items, size_t n, int corner)
 {
 	if (n == 0)
 		return;
 	cairo_t *cr = ax->cr;
 	const bs_style *st = ax->st;
-	double fs = st->font_small, pad = st->pad, sample = 16.0;
-	double row = fs * 1.45, widest = 0;
-	for (size_t i = 0; i < n; i++)
-		widest = fmax(widest, bs_text_width(cr, st, fs, 0, items[i].label, NULL));
-	double bw = pad + sample + pad + widest + pad, bh = pad * 0.6 + row * (double)n + pad * 0.4;
-	double inset = 4.0;
-	double bx = (corner == BS_CORNER_NW || corner == BS_CORNER_SW) ?
-		ax->x0 + inset : ax->x0 + ax->w - inset - bw;
-	double by = (corner == BS_CORNER_SE || corner == BS_CORNER_SW) ?
-		ax->y0 + ax->h - inset - bh : ax->y0 + inset;
+	double fs = st->font_small, pad = st->pad, sample = 16.0, row = fs * 1.45;
+	double box[4];
+	bs_legend_box(ax, items, n, corner, box);
+	double bx = box[0], by = box[1], bw = box[2], bh = box[3];
 
 	cairo_save(cr);
 	bs_rgba bg = st->theme->background;

@@ -80,4 +80,12 @@ enum bs_corner { BS_CORNER_NE = 0, BS_CORNER_NW, BS_CORNER_SE, BS_CORNER_SW };
 /* A boxed legend inside the plot area at corner (bs_corner). */
 void bs_plot_legend(const bs_axes *ax, const bs_legend_item *items, size_t n, int corner);
 
+/*
+ * The box the legend would take at corner, canvas pt: box[0], box[1] top
+ * left, box[2] width, box[3] height (to choose the corner that hides the
+ * least data).
+ */
+void bs_legend_box(const bs_axes *ax, const bs_legend_item *items, size_t n, int corner,
+		   double box[4]);
+
 #endif /* BS_SERIES_H */
