@@ -230,24 +230,10 @@ int tui_plot_spectrum(tui_grid *g, int x, int y, int w, int h, const char *title
 	if (tui_plot_frame(g, x, y, w, h, title, 0, fmax, 0, top * 1.08, &f))
 		return -1;
 
-	/* Markers first (dotted), so the data draws over them. */
-	int next_label = f.x;
-	for (size_t i = 0; i < nmk; i++) {
-		int px = dot_col(g, &f, mk[i].f);
-		int ph = f.h * tui_grid_dots_y(g);
-		vline(g, &f, px, 0, ph - 1, 2, TUI_ROLE_MARKER);
-		char l[48];
-		if (mk[i].harmonic == 1)
-			bs_marker_label(&mk[i], !g->utf8, l, sizeof l);
-		else
-			snprintf(l, sizeof l, "%d%s", mk[i].harmonic, g->utf8 ? "\xc3\x97" : "x");
-		int cx = f.x + px / tui_grid_dots_x(g);
-		if (cx >= next_label && cx + tui_text_width(l) <= f.x + f.w) {
-			tui_grid_text(g, cx, f.y, l, TUI_ROLE_MARKER);
-			next_label = cx + tui_text_width(l) + 1;
-		}
-	}
-
+	/* Marker lines first (dotted), so the data draws over them. */
+	for (size_t i = 0; i < nmk; i++)
+		vline(g, &f, dot_col(g, &f, mk[i].f), 0, f.h * tui_grid_dots_y(g) - 1, 2,
+		      TUI_ROLE_MARKER);
 	int pw = f.w * tui_grid_dots_x(g);
 	double *col = calloc((size_t)pw, sizeof *col);
 	if (!col)
@@ -262,6 +248,21 @@ int tui_plot_spectrum(tui_grid *g, int x, int y, int w, int h, const char *title
 		if (col[px] > 0)
 			vline(g, &f, px, base, dot_row(g, &f, col[px]), 1, role);
 	free(col);
+
+	/* Labels last, just right of their line, where they do not collide. */
+	int next_label = f.x;
+	for (size_t i = 0; i < nmk; i++) {
+		char l[48];
+		if (mk[i].harmonic == 1)
+			bs_marker_label(&mk[i], !g->utf8, l, sizeof l);
+		else
+			snprintf(l, sizeof l, "%d%s", mk[i].harmonic, g->utf8 ? "\xc3\x97" : "x");
+		int cx = f.x + dot_col(g, &f, mk[i].f) / tui_grid_dots_x(g) + 1;
+		if (cx >= next_label && cx + tui_text_width(l) <= f.x + f.w) {
+			tui_grid_text(g, cx, f.y, l, TUI_ROLE_MARKER);
+			next_label = cx + tui_text_width(l) + 1;
+		}
+	}
 	return 0;
 }
 
