@@ -156,6 +156,8 @@ typedef struct bs_sweep_progress {
 typedef struct bs_sweep_opts {
 	int jobs;                /* worker threads; 0 = the online cores (sysconf) */
 	int ensemble;            /* members per point; 0 or 1 = a single run */
+	double perturbation;     /* ensemble's relative perturbation; 0 = the default
+				    BS_ENSEMBLE_DEFAULT_PERTURBATION */
 	int keep_spectra;        /* 1: keep each point's envelope spectrum */
 	/*
 	 * Called, one call at a time (under the runner's lock, from any

@@ -34,6 +34,7 @@ typedef struct sweep_opts {
 	int nvary;
 	int jobs;                /* 0 = all cores */
 	int ensemble;            /* 0 = not given */
+	double perturbation;     /* 0 = the default */
 	const char *csv;
 	int json;
 	const char *json_file;   /* --json=FILE */
@@ -57,6 +58,8 @@ static void usage(FILE *fp)
 	fputs("  --jobs N, -j N       threads (default: all cores)\n"
 	      "  --ensemble N         N runs per point from perturbed initial states:\n"
 	      "                       median, 5-95 % range and a sensitive flag\n"
+	      "  --perturbation X     relative size of the members' change of x0, y0\n"
+	      "                       (default 1e-10)\n"
 	      "  --csv FILE           one row per point: varied keys and every metric (SI)\n"
 	      "  --json[=FILE]        the same as JSON, on stdout instead of the table\n"
 	      "  --figures DIR        metrics against the varied key, envelope spectra stack\n"
@@ -131,6 +134,18 @@ static int parse(sweep_opts *o, int argc, char **argv)
 			if (r < 0 || parse_count("--ensemble", v, 1, BS_ENSEMBLE_MAX_MEMBERS,
 						 &o->ensemble))
 				return BS_EXIT_USAGE;
+		} else if ((r = opt_value("--perturbation", argc, argv, &i, &v)) != 0) {
+			char *end;
+			errno = 0;
+			double x = r > 0 ? strtod(v, &end) : 0;
+			if (r < 0 || end == v || *end || errno || !(x > 0 && x <= 1e-2)) {
+				if (r > 0)
+					fprintf(stderr, "bearingsim sweep: --perturbation %s: give a "
+						"number above 0 and up to 0.01 (relative change "
+						"of x0, y0)\n", v);
+				return BS_EXIT_USAGE;
+			}
+			o->perturbation = x;
 		} else if ((r = opt_value("--csv", argc, argv, &i, &v)) != 0) {
 			if (r < 0)
 				return BS_EXIT_USAGE;
@@ -311,8 +326,9 @@ static int write_figures(const sweep_opts *o, const bs_sweep_meta *meta,
 	fo.theme = o->theme;
 	char written[4096] = "";
 	bs_error err;
-	int rc = bs_sweep_figures_write(o->figures, meta->grid, meta->base, meta->ensemble, rows,
-					n, &fo, written, sizeof written, &err);
+	int rc = bs_sweep_figures_write(o->figures, meta->grid, meta->base, meta->ensemble,
+					meta->perturbation, rows, n, &fo, written, sizeof written,
+					&err);
 	if (!o->quiet && written[0])
 		fputs(written, stderr);
 	if (rc) {
@@ -377,7 +393,8 @@ int bs_cmd_sweep(int argc, char **argv)
 	bs_progress bar;
 	bs_progress_init(&bar, "sweep", o.quiet);
 	bs_sweep_opts so = {
-		.jobs = o.jobs, .ensemble = members, .keep_spectra = o.figures != NULL,
+		.jobs = o.jobs, .ensemble = members, .perturbation = o.perturbation,
+		.keep_spectra = o.figures != NULL,
 		.progress = on_progress, .user = &bar, .cancel = &bs_interrupted,
 	};
 	double t0 = bs_wall_seconds();
@@ -391,7 +408,9 @@ int bs_cmd_sweep(int argc, char **argv)
 		goto out_rows;
 	}
 
-	bs_sweep_meta meta = { &g, &base, members, k, nshards };
+	bs_sweep_meta meta = { &g, &base, members,
+			       o.perturbation > 0 ? o.perturbation : BS_ENSEMBLE_DEFAULT_PERTURBATION,
+			       k, nshards };
 	rc = write_outputs(&o, &out, &meta, rows, npoints);
 	size_t ran = bs_sweep_rows_ran(rows, npoints), failed = 0;
 	for (size_t j = 0; j < npoints; j++)

@@ -86,8 +86,12 @@ void bs_sweep_write_csv(FILE *fp, const bs_sweep_meta *m, const bs_sweep_row *ro
 		free(t);
 	}
 	for_each_set(m, csv_set, fp);
-	fprintf(fp, "# ensemble: %d\n# points: %zu\n%s%zu/%zu\n", m->ensemble,
-		bs_sweep_grid_size(g), BS_SWEEP_CSV_SHARD, m->shard_k, m->shard_n);
+	if (ens)
+		fprintf(fp, "# ensemble: %d, perturbation %g\n", m->ensemble, m->perturbation);
+	else
+		fprintf(fp, "# ensemble: 1\n");
+	fprintf(fp, "# points: %zu\n%s%zu/%zu\n", bs_sweep_grid_size(g), BS_SWEEP_CSV_SHARD,
+		m->shard_k, m->shard_n);
 
 	fputs("index", fp);
 	for (int a = 0; a < g->naxes; a++)
@@ -208,6 +212,8 @@ void bs_sweep_write_json(FILE *fp, const bs_sweep_meta *m, const bs_sweep_row *r
 	for_each_set(m, json_set, &j);
 	bs_json_array_end(&j);
 	bs_json_int(&j, "ensemble", m->ensemble);
+	if (m->ensemble > 1)
+		bs_json_number(&j, "perturbation", m->perturbation);
 	bs_json_int(&j, "points", (long long)bs_sweep_grid_size(m->grid));
 	char shard[64];
 	snprintf(shard, sizeof shard, "%zu/%zu", m->shard_k, m->shard_n);
@@ -282,8 +288,11 @@ void bs_sweep_write_table(FILE *fp, const bs_sweep_meta *m, const bs_sweep_row *
 			g->axes[a].param->key, g->axes[a].n);
 	if (m->shard_n > 1)
 		fprintf(fp, ", shard %zu/%zu", m->shard_k, m->shard_n);
-	fprintf(fp, "\n%s, step %g s, window %g to %g s", bs_method_name(sc->solver.method),
-		sc->solver.step, sc->analysis.window_start, sc->solver.duration);
+	if (sc->solver.method == BS_METHOD_DP54)
+		fprintf(fp, "\ndp54, rtol %g", sc->solver.rtol);
+	else
+		fprintf(fp, "\n%s, step %g s", bs_method_name(sc->solver.method), sc->solver.step);
+	fprintf(fp, ", window %g to %g s", sc->analysis.window_start, sc->solver.duration);
 	if (ens)
 		fprintf(fp, "; median of %d runs per point", m->ensemble);
 	fputs("\n\n", fp);
@@ -362,6 +371,6 @@ void bs_sweep_write_table(FILE *fp, const bs_sweep_meta *m, const bs_sweep_row *
 		fprintf(fp, "\n* sensitive: the 5-95 %% range of the %d runs from initial states "
 			    "perturbed by %g\n  is wide for this metric (%zu of %zu points are "
 			    "sensitive); the CSV and JSON\n  give p05 and p95 of every metric.\n",
-			m->ensemble, BS_ENSEMBLE_DEFAULT_PERTURBATION, sensitive_rows, ran);
+			m->ensemble, m->perturbation, sensitive_rows, ran);
 	(void)nm;
 }

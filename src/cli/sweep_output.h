@@ -35,6 +35,7 @@ typedef struct bs_sweep_meta {
 	const bs_sweep_grid *grid;
 	const bs_scenario *base;   /* scenario before the varied keys are set */
 	int ensemble;              /* members per point, 1 for single runs */
+	double perturbation;       /* relative perturbation of the ensemble members */
 	size_t shard_k, shard_n;   /* 1/1 for the whole grid */
 } bs_sweep_meta;
 

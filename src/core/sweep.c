@@ -123,6 +123,8 @@ static int point_ensemble(pool *pl, worker *wk, const bs_scenario *sc, bs_sweep_
 	bs_ensemble_opts eo;
 	bs_ensemble_opts_default(&eo);
 	eo.members = pl->o->ensemble;
+	if (pl->o->perturbation > 0)
+		eo.perturbation = pl->o->perturbation;
 	eo.jobs = pl->ensemble_jobs;
 	bs_run_hooks hooks = { run_progress, wk, pl->o->cancel };
 	bs_ensemble ens;

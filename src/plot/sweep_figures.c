@@ -57,6 +57,7 @@ typedef struct layout {
 	const bs_sweep_grid *g;
 	const bs_scenario *base;
 	int members;
+	double perturbation;          /* of the ensemble members, relative */
 	int xa;                       /* axis index of x */
 	int other[BS_SWEEP_MAX_AXES]; /* the remaining axes */
 	int nother;
@@ -160,8 +161,13 @@ static void case_stem(const layout *L, size_t c, char *buf, size_t size)
 static void subtitle(const layout *L, char *buf, size_t size)
 {
 	const bs_scenario *sc = L->base;
-	int n = snprintf(buf, size, "%s, step %g s, window %g to %g s, %g r/min",
-			 bs_method_name(sc->solver.method), sc->solver.step,
+	char scheme[64];
+	if (sc->solver.method == BS_METHOD_DP54)
+		snprintf(scheme, sizeof scheme, "dp54, rtol %g", sc->solver.rtol);
+	else
+		snprintf(scheme, sizeof scheme, "%s, step %g s", bs_method_name(sc->solver.method),
+			 sc->solver.step);
+	int n = snprintf(buf, size, "%s, window %g to %g s, %g r/min", scheme,
 			 sc->analysis.window_start, sc->solver.duration, sc->speed.shaft_rpm);
 	if (L->members > 1 && n > 0 && (size_t)n < size)
 		snprintf(buf + n, size - (size_t)n, "; median of %d runs per point", L->members);
@@ -297,10 +303,11 @@ static int metrics_figure(const layout *L, const char *path, const bs_figure_opt
 	double top = bs_fig_header(&f, title, sub);
 	if (L->members > 1)
 		snprintf(caption, sizeof caption,
-			 "Lines: median of %d runs whose initial states differ by %g (relative); "
+			 "Lines: median of %d runs whose initial states differ by %g "
+			 "(relative); "
 			 "bands: their 5\u201395 %% range; ringed points: the spread is large "
 			 "(sensitive), so one run would mislead there.%s", L->members,
-			 1e-10, L->ncases > MAX_CASES ? " Only the first 8 cases are drawn." : "");
+			 L->perturbation, L->ncases > MAX_CASES ? " Only the first 8 cases are drawn." : "");
 	else
 		snprintf(caption, sizeof caption,
 			 "One run per point. Where the response is chaotic these numbers depend "
@@ -461,9 +468,9 @@ static void note(char *written, size_t size, size_t *used, const char *line)
 }
 
 int bs_sweep_figures_write(const char *dir, const bs_sweep_grid *g, const bs_scenario *base,
-			   int members, const bs_sweep_row *rows, size_t n,
-			   const bs_figure_opts *o, char *written, size_t written_size,
-			   bs_error *err)
+			   int members, double perturbation, const bs_sweep_row *rows,
+			   size_t n, const bs_figure_opts *o, char *written,
+			   size_t written_size, bs_error *err)
 {
 	char fmts[3][8];
 	size_t used = 0;
@@ -477,6 +484,7 @@ int bs_sweep_figures_write(const char *dir, const bs_sweep_grid *g, const bs_sce
 	L.g = g;
 	L.base = base;
 	L.members = members > 1 ? members : 1;
+	L.perturbation = perturbation;
 	L.xa = -1;
 	for (int a = 0; a < g->naxes && L.xa < 0; a++)
 		if (g->axes[a].param->type != BS_PARAM_CHOICE)

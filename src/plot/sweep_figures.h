@@ -30,14 +30,14 @@
  * Write the figures of rows[0..n-1] (rows with status BS_OK are drawn; the
  * envelope stack needs rows run with keep_spectra) into dir, one file per
  * format of o->formats (NULL: png).  members is the ensemble size (1 for
- * single runs: no band).  written (optional) gets the paths, one per line.
+ * single runs: no band), perturbation its relative perturbation (caption).  written (optional) gets the paths, one per line.
  * Returns BS_OK or the first error (a figure file that could not be
  * written, a bad format or theme), with err naming it; figures written
  * before the error stay, each one complete.
  */
 int bs_sweep_figures_write(const char *dir, const bs_sweep_grid *g, const bs_scenario *base,
-			   int members, const bs_sweep_row *rows, size_t n,
-			   const bs_figure_opts *o, char *written, size_t written_size,
-			   bs_error *err);
+			   int members, double perturbation, const bs_sweep_row *rows,
+			   size_t n, const bs_figure_opts *o, char *written,
+			   size_t written_size, bs_error *err);
 
 #endif /* BS_SWEEP_FIGURES_H */
