@@ -153,6 +153,46 @@ static void edges_are_exact(void **state)
 	assert_rel(t1 - t0, d.defect_duration, 1e-9);
 }
 
+/* The vectorised derivative equals the one-ball-at-a-time reference, for
+ * odd and even ball counts, preload (the pad lane), and defect masks. */
+static void vectorised_deriv_matches_reference(void **state)
+{
+	(void)state;
+	const char *variants[][3] = {
+		{ "bearing.balls=7", "bearing.clearance_um=12.5", "defect.shape=halfsine" },
+		{ "bearing.balls=8", "bearing.clearance_um=-5", "defect.shape=rectangular" },
+		{ "bearing.balls=9", "bearing.clearance_um=-20", "defect.shape=halfsine" },
+	};
+	unsigned long long lcg = 99;
+	for (int v = 0; v < 3; v++) {
+		bs_scenario sc;
+		bs_derived d;
+		bs_model m;
+		bs_test_scenario(&sc, variants[v][0], variants[v][1], variants[v][2],
+				 "defect.length_mm=2", "bearing.ball_diameter_mm=11", NULL);
+		assert_int_equal(bs_scenario_validate(&sc, NULL), BS_OK);
+		bs_derive(&sc, &d, NULL);
+		bs_model_init(&m, &sc, &d);
+		for (int k = 0; k < 2000; k++) {
+			lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
+			double u = (double)(lcg >> 11) / 9007199254740992.0;
+			double t = u * 0.7;
+			double s[4] = { 30e-6 * (u - 0.5), -25e-6 * u, 0.01 * u, -0.02 };
+			bs_balls b;
+			bs_model_balls(&m, t, &b);
+			uint64_t masks[2] = { BS_MEMBERSHIP_BY_TIME, b.in_defect ^ (k % 3 == 0) };
+			for (int j = 0; j < 2; j++) {
+				double a[4], r[4];
+				int ca = bs_model_deriv(&m, &b, masks[j], s, a);
+				int cr = bs_model_deriv_reference(&m, &b, masks[j], s, r);
+				assert_int_equal(ca, cr);
+				for (int q = 0; q < 4; q++)
+					assert_near(a[q], r[q], 1e-12 * (fabs(r[q]) + 1));
+			}
+		}
+	}
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -160,6 +200,7 @@ int main(void)
 		cmocka_unit_test(defect_functions),
 		cmocka_unit_test(no_contact_means_free_fall),
 		cmocka_unit_test(edges_are_exact),
+		cmocka_unit_test(vectorised_deriv_matches_reference),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

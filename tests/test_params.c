@@ -87,7 +87,7 @@ static void default_is_the_paper_case(void **state)
 	assert_rel(sc.defect.angle, 1.5 * M_PI, 1e-15);
 	assert_rel(sc.initial.y, 1e-6, 1e-15);
 	assert_int_equal(sc.solver.method, BS_METHOD_DP54); /* converged by default */
-	assert_rel(sc.solver.rtol, 1e-12, 0);
+	assert_rel(sc.solver.rtol, 1e-13, 0);
 	assert_int_equal(bs_scenario_window_samples(&sc), 35000);
 	assert_rel(bs_scenario_sample_rate(&sc), 1e5, 1e-12);
 }

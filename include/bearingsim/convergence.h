@@ -2,7 +2,7 @@
  * convergence.h - is a number a property of the model or of the step size?
  *
  * Runs a scenario twice, as given ("coarse") and refined ("fine": dp54 with
- * rtol and atol_m divided by 100; rk4 and rk4-aligned with half the step,
+ * rtol and atol_m divided by 100 (or down to the finest rtol allowed, 1e-14); rk4 and rk4-aligned with half the step,
  * the trace kept at the coarse run's sample rate so both analyse the same
  * grid), and reports per metric of metric_table.h the relative change
  * |fine - coarse| / |fine| and whether it is below the threshold.

@@ -31,8 +31,11 @@ typedef struct bs_model {
 	double cos_alpha, sin_alpha;
 	double inv_pitch;           /* Z / (2 pi), balls per radian */
 	int reach;                  /* balls either side of the centre to test for membership */
-	double ball_cos[BS_MAX_BALLS]; /* cos, sin of 2 pi (i-1)/Z */
-	double ball_sin[BS_MAX_BALLS];
+	int lanes;                  /* balls rounded up to even: the SIMD width is 2 */
+	/* cos, sin of 2 pi (i-1)/Z; the pad lane (i = Z when Z is odd) is 0, 0,
+	 * so it sits at the centre and carries no force. */
+	_Alignas(16) double ball_cos[BS_MAX_BALLS];
+	_Alignas(16) double ball_sin[BS_MAX_BALLS];
 } bs_model;
 
 /* Build the model of a validated scenario with its derived quantities. */
@@ -45,9 +48,11 @@ void bs_model_init(bs_model *m, const bs_scenario *sc, const bs_derived *d);
  */
 typedef struct bs_balls {
 	double t;                       /* s */
-	double c[BS_MAX_BALLS];
-	double s[BS_MAX_BALLS];
-	uint64_t in_defect;
+	_Alignas(16) double c[BS_MAX_BALLS];
+	_Alignas(16) double s[BS_MAX_BALLS];
+	double drop[BS_MAX_BALLS];      /* eq. (4) drop, m, for the balls in drop_known */
+	uint64_t in_defect;             /* by-time membership, bit i-1 for ball i */
+	uint64_t drop_known;            /* balls at or next to the defect, drop[] filled */
 } bs_balls;
 
 /* Fill b for time t (s): one sincos for the cage, rotations for the rest. */
@@ -66,6 +71,13 @@ void bs_model_balls_from(const bs_model *m, double t, double cage_cos,
  */
 int bs_model_deriv(const bs_model *m, const bs_balls *b, uint64_t membership,
 		   const double s[4], double ds[4]);
+
+/*
+ * The same, one ball at a time in plain C: the reference the vectorised
+ * bs_model_deriv is tested against (they agree to round-off).
+ */
+int bs_model_deriv_reference(const bs_model *m, const bs_balls *b, uint64_t membership,
+			     const double s[4], double ds[4]);
 
 /* Convenience: bs_model_balls + bs_model_deriv at time t, membership by time. */
 int bs_model_eval(const bs_model *m, double t, const double s[4], double ds[4]);

@@ -110,7 +110,7 @@ static const char *const warn_paper =
 	"numbers reproduce the paper but are not converged (solver.method = dp54 converges "
 	"them; --check-convergence shows by how much they move)";
 static const char *const warn_loose =
-	"solver.rtol above 1e-11 leaves defect cases unconverged by up to several percent "
+	"solver.rtol above 1e-12 leaves defect cases unconverged by up to several percent "
 	"(--check-convergence measures it)";
 static const char *const warn_chaos =
 	"defects from about 0.5 mm (rectangular) or 1 mm (half-sine) up give a chaotic "
@@ -129,7 +129,7 @@ static int warnings(const bs_result *r, const char **out)
 	int defect = sc->defect.shape != BS_DEFECT_NONE;
 	if (sc->solver.method == BS_METHOD_RK4 && defect)
 		out[n++] = warn_paper;
-	if (sc->solver.method == BS_METHOD_DP54 && defect && sc->solver.rtol > 1e-11)
+	if (sc->solver.method == BS_METHOD_DP54 && defect && sc->solver.rtol > 1e-12)
 		out[n++] = warn_loose;
 	if ((sc->defect.shape == BS_DEFECT_RECTANGULAR && sc->defect.length >= 0.5e-3) ||
 	    (sc->defect.shape == BS_DEFECT_HALFSINE && sc->defect.length >= 1e-3))

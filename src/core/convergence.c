@@ -37,9 +37,17 @@ int bs_convergence_refine(const bs_scenario *sc, bs_scenario *fine, bs_error *er
 	 * defaults to fractions of it) must not follow the step. */
 	fine->analysis.sample_rate = bs_scenario_sample_rate(sc);
 	if (sc->solver.method == BS_METHOD_DP54) {
-		int rc = set_param(fine, "solver.rtol", sc->solver.rtol / 100, err);
+		/* A hundredfold tighter, or as tight as the table allows. */
+		double finest = bs_param_find("solver.rtol")->min;
+		double factor = fmin(100, sc->solver.rtol / finest);
+		if (factor < 2)
+			return bs_error_set(err, BS_ERR_RANGE, "solver.rtol",
+					    "solver.rtol = %g leaves no room to refine for the "
+					    "convergence check (the finest allowed is %g)",
+					    sc->solver.rtol, finest);
+		int rc = set_param(fine, "solver.rtol", sc->solver.rtol / factor, err);
 		if (!rc && sc->solver.atol > 0) /* 0 = automatic: follows rtol */
-			rc = set_param(fine, "solver.atol_m", sc->solver.atol / 100, err);
+			rc = set_param(fine, "solver.atol_m", sc->solver.atol / factor, err);
 		return rc;
 	}
 	return set_param(fine, "solver.step_s", sc->solver.step / 2, err);

@@ -5,6 +5,10 @@
 #include "bearingsim/model.h"
 
 #include <math.h>
+#include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 void bs_model_init(bs_model *m, const bs_scenario *sc, const bs_derived *d)
 {
@@ -24,45 +28,19 @@ void bs_model_init(bs_model *m, const bs_scenario *sc, const bs_derived *d)
 	/* In-defect test |sin(theta - alpha)| <= sin(half span): precise for small spans. */
 	m->sin_half_span = sin(m->half_span);
 	m->inv_pitch = m->balls / (2 * M_PI);
-	m->reach = (int)ceil(m->half_span * m->inv_pitch) + 1;
+	/* Balls whose offset from the centre can be within the half span: the
+	 * one just behind and the one just ahead, and more for wide defects. */
+	m->reach = (int)floor(m->half_span * m->inv_pitch + 1e-9);
 	m->cos_alpha = cos(m->alpha);
 	m->sin_alpha = sin(m->alpha);
+	m->lanes = (m->balls + 1) & ~1;
+	memset(m->ball_cos, 0, sizeof m->ball_cos);
+	memset(m->ball_sin, 0, sizeof m->ball_sin);
 	for (int i = 0; i < m->balls; i++) {
 		double phi = 2 * M_PI * i / m->balls;
 		m->ball_cos[i] = cos(phi);
 		m->ball_sin[i] = sin(phi);
 	}
-}
-
-void bs_model_balls_from(const bs_model *m, double t, double cc, double cs, bs_balls *b)
-{
-	b->t = t;
-	for (int i = 0; i < m->balls; i++) {
-		b->c[i] = cc * m->ball_cos[i] - cs * m->ball_sin[i];
-		b->s[i] = cs * m->ball_cos[i] + cc * m->ball_sin[i];
-	}
-	b->in_defect = 0;
-	if (m->shape == BS_DEFECT_NONE)
-		return;
-	/* Only the balls nearest the defect centre can be in it: with a span
-	 * below the ball pitch that is one ball, at most two. */
-	double q = (m->alpha - m->omega_cage * t) * m->inv_pitch;
-	double rel = q - m->balls * floor(q / m->balls); /* in [0, Z) */
-	int near = (int)rel + m->balls; /* the ball just behind the centre, + Z */
-	for (int k = near - m->reach + 1; k <= near + m->reach; k++) {
-		int i = k % m->balls;
-		double c = b->c[i], s = b->s[i];
-		double along = c * m->cos_alpha + s * m->sin_alpha;  /* cos(theta - alpha) */
-		double across = s * m->cos_alpha - c * m->sin_alpha; /* sin(theta - alpha) */
-		if (along > 0 && fabs(across) <= m->sin_half_span)
-			b->in_defect |= (uint64_t)1 << i;
-	}
-}
-
-void bs_model_balls(const bs_model *m, double t, bs_balls *b)
-{
-	double phase = m->omega_cage * t;
-	bs_model_balls_from(m, t, cos(phase), sin(phase), b);
 }
 
 /* Eq. (4) for a ball at offset u = theta - alpha (rad) from the defect centre. */
@@ -79,13 +57,91 @@ static double drop_at(const bs_model *m, double u)
 	}
 }
 
+/* Drop of the ball at (c, s), from its offset to the defect centre. */
+static double drop_of(const bs_model *m, double c, double s)
+{
+	if (m->shape != BS_DEFECT_HALFSINE)
+		return drop_at(m, 0);
+	return drop_at(m, atan2(s * m->cos_alpha - c * m->sin_alpha,
+				c * m->cos_alpha + s * m->sin_alpha));
+}
+
+void bs_model_balls_from(const bs_model *m, double t, double cc, double cs, bs_balls *b)
+{
+	b->t = t;
+#ifdef __SSE2__
+	__m128d vc = _mm_set1_pd(cc), vs = _mm_set1_pd(cs);
+	for (int p = 0; p < m->lanes; p += 2) {
+		__m128d bc = _mm_load_pd(m->ball_cos + p), bsn = _mm_load_pd(m->ball_sin + p);
+		_mm_store_pd(b->c + p, _mm_sub_pd(_mm_mul_pd(vc, bc), _mm_mul_pd(vs, bsn)));
+		_mm_store_pd(b->s + p, _mm_add_pd(_mm_mul_pd(vs, bc), _mm_mul_pd(vc, bsn)));
+	}
+#else
+	for (int i = 0; i < m->lanes; i++) {
+		b->c[i] = cc * m->ball_cos[i] - cs * m->ball_sin[i];
+		b->s[i] = cs * m->ball_cos[i] + cc * m->ball_sin[i];
+	}
+#endif
+	b->in_defect = 0;
+	b->drop_known = 0;
+	if (m->shape == BS_DEFECT_NONE)
+		return;
+	/* Only the balls nearest the defect centre can be in it: with a span
+	 * below the ball pitch that is one ball, at most two. */
+	double q = (m->alpha - m->omega_cage * t) * m->inv_pitch; /* centre, in ball pitches */
+	long turns = (long)(q / m->balls);
+	if (q < (double)turns * m->balls)
+		turns--;
+	/* The ball just behind the centre, + Z so that the loop below stays positive. */
+	int near = (int)(q - (double)turns * m->balls) + m->balls;
+	/* Drops are kept for balls a hair outside too: an edge-aligned step
+	 * that ends on an edge counts its ball in, whatever round-off says. */
+	double reach_known = m->sin_half_span * (1 + 1e-6) + 1e-12;
+	for (int k = near - m->reach; k <= near + 1 + m->reach; k++) {
+		int i = k % m->balls;
+		double c = b->c[i], s = b->s[i];
+		double along = c * m->cos_alpha + s * m->sin_alpha;  /* cos(theta - alpha) */
+		double across = fabs(s * m->cos_alpha - c * m->sin_alpha); /* |sin(theta - alpha)| */
+		if (along <= 0 || across > reach_known)
+			continue;
+		uint64_t bit = (uint64_t)1 << i;
+		b->drop[i] = drop_of(m, c, s);
+		b->drop_known |= bit;
+		if (across <= m->sin_half_span)
+			b->in_defect |= bit;
+	}
+}
+
+void bs_model_balls(const bs_model *m, double t, bs_balls *b)
+{
+	double phase = m->omega_cage * t;
+	bs_model_balls_from(m, t, cos(phase), sin(phase), b);
+}
+
 double bs_model_drop(const bs_model *m, double theta)
 {
 	return drop_at(m, remainder(theta - m->alpha, 2 * M_PI));
 }
 
-int bs_model_deriv(const bs_model *m, const bs_balls *b, uint64_t membership,
-		   const double s[4], double ds[4])
+/* Drop of ball i of table b, computed afresh if the table did not keep it. */
+static double table_drop(const bs_model *m, const bs_balls *b, int i)
+{
+	if (b->drop_known & ((uint64_t)1 << i))
+		return b->drop[i];
+	return drop_of(m, b->c[i], b->s[i]);
+}
+
+static void accelerations(const bs_model *m, const double s[4], double fx, double fy,
+			  double ds[4])
+{
+	ds[0] = s[2];
+	ds[1] = s[3];
+	ds[2] = (-m->damping * s[2] - fx) * m->inv_mass;
+	ds[3] = (-m->load - m->damping * s[3] - fy) * m->inv_mass;
+}
+
+int bs_model_deriv_reference(const bs_model *m, const bs_balls *b, uint64_t membership,
+			     const double s[4], double ds[4])
 {
 	uint64_t in = membership == BS_MEMBERSHIP_BY_TIME ? b->in_defect : membership;
 	double x = s[0], y = s[1], fx = 0, fy = 0;
@@ -93,13 +149,8 @@ int bs_model_deriv(const bs_model *m, const bs_balls *b, uint64_t membership,
 	for (int i = 0; i < m->balls; i++) {
 		double c = b->c[i], sn = b->s[i];
 		double delta = x * c + y * sn - m->clearance; /* eq. (5) */
-		if (in & ((uint64_t)1 << i)) {
-			double u = m->shape == BS_DEFECT_HALFSINE
-					   ? atan2(sn * m->cos_alpha - c * m->sin_alpha,
-						   c * m->cos_alpha + sn * m->sin_alpha)
-					   : 0;
-			delta -= drop_at(m, u);
-		}
+		if (in & ((uint64_t)1 << i))
+			delta -= table_drop(m, b, i);
 		if (delta > 0) { /* eq. (6): a ball out of contact carries nothing */
 			double f = m->stiffness * delta * sqrt(delta);
 			fx += f * c;
@@ -107,11 +158,54 @@ int bs_model_deriv(const bs_model *m, const bs_balls *b, uint64_t membership,
 			contacts++;
 		}
 	}
-	ds[0] = s[2];
-	ds[1] = s[3];
-	ds[2] = (-m->damping * s[2] - fx) * m->inv_mass;
-	ds[3] = (-m->load - m->damping * s[3] - fy) * m->inv_mass;
+	accelerations(m, s, fx, fy, ds);
 	return contacts;
+}
+
+int bs_model_deriv(const bs_model *m, const bs_balls *b, uint64_t membership,
+		   const double s[4], double ds[4])
+{
+#ifdef __SSE2__
+	static const _Alignas(16) double no_drop[BS_MAX_BALLS];
+	/* Balls in contact per pair of lanes, by movemask: 0, 1, 1, 2. */
+	static const int pair_count[4] = { 0, 1, 1, 2 };
+	uint64_t in = membership == BS_MEMBERSHIP_BY_TIME ? b->in_defect : membership;
+	_Alignas(16) double drop_buf[BS_MAX_BALLS];
+	const double *drop = no_drop;
+	if (in) { /* some ball is in the defect: rarely, so the common path skips this */
+		memset(drop_buf, 0, (size_t)m->lanes * sizeof drop_buf[0]);
+		for (uint64_t rest = in; rest; rest &= rest - 1) {
+			int i = __builtin_ctzll(rest);
+			drop_buf[i] = table_drop(m, b, i);
+		}
+		drop = drop_buf;
+	}
+	/* Eqs. (5)-(6) two balls at a time; the pad lane has c = s = 0. */
+	__m128d x = _mm_set1_pd(s[0]), y = _mm_set1_pd(s[1]);
+	__m128d gamma = _mm_set1_pd(m->clearance), k = _mm_set1_pd(m->stiffness);
+	__m128d zero = _mm_setzero_pd(), fx = zero, fy = zero;
+	int contacts = 0;
+	for (int p = 0; p < m->lanes; p += 2) {
+		__m128d c = _mm_load_pd(b->c + p), sn = _mm_load_pd(b->s + p);
+		__m128d d = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(x, c), _mm_mul_pd(y, sn)), gamma);
+		d = _mm_sub_pd(d, _mm_load_pd(drop + p));
+		contacts += pair_count[_mm_movemask_pd(_mm_cmpgt_pd(d, zero))];
+		d = _mm_max_pd(d, zero); /* a ball out of contact carries nothing */
+		__m128d f = _mm_mul_pd(k, _mm_mul_pd(d, _mm_sqrt_pd(d)));
+		fx = _mm_add_pd(fx, _mm_mul_pd(f, c));
+		fy = _mm_add_pd(fy, _mm_mul_pd(f, sn));
+	}
+	_Alignas(16) double fxs[2], fys[2];
+	_mm_store_pd(fxs, fx);
+	_mm_store_pd(fys, fy);
+	accelerations(m, s, fxs[0] + fxs[1], fys[0] + fys[1], ds);
+	/* The pad lane (c = s = 0) touches only under preload: do not count it. */
+	if (m->lanes > m->balls && -m->clearance > 0)
+		contacts--;
+	return contacts;
+#else
+	return bs_model_deriv_reference(m, b, membership, s, ds);
+#endif
 }
 
 int bs_model_eval(const bs_model *m, double t, const double s[4], double ds[4])

@@ -12,6 +12,9 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "bearingsim/scenario.h"
 
@@ -165,42 +168,98 @@ static double mean_of(const double *x, size_t n)
 /* Samples between exact re-computations of the mixing phasor. */
 #define PHASOR_RESYNC 256
 
-/* Complex demodulation: mix the band down to DC and low-pass it. */
+/*
+ * Output k of the 'same' convolution of the complex signal z (interleaved
+ * re, im) with the order+1 taps h, near the ends where the taps overhang.
+ */
+static void fir_edge(const double *z, long n, const double *h, int order, long k,
+		     double *re, double *im)
+{
+	long half = order / 2;
+	double ar = 0, ai = 0;
+	for (long j = 0; j <= order; j++) {
+		long i = k + half - j;
+		if (i >= 0 && i < n) {
+			ar += h[j] * z[2 * i];
+			ai += h[j] * z[2 * i + 1];
+		}
+	}
+	*re = ar;
+	*im = ai;
+}
+
+/*
+ * Complex demodulation: mix the band down to DC, low-pass it with a
+ * linear-phase FIR applied as a centred ('same') convolution, and take
+ * 2|z|.  Inside the signal the symmetric taps are folded, h[j] = h[order-j],
+ * halving the multiplications; re and im are filtered as one SSE2 pair.
+ */
 static void envelope_demod(bs_fft_ws *ws, const double *x, double fs, double lo,
 			   double hi, int order, double *env)
 {
-	size_t n = ws->n;
-	double mean = mean_of(x, n), cycles = (lo + hi) / 2 / fs;
-	/* Split complex storage so the filter loop runs on plain doubles. */
-	double *zr = ws->real, *zi = (double *)ws->full;
+	long n = (long)ws->n;
+	double mean = mean_of(x, ws->n), cycles = (lo + hi) / 2 / fs;
+	double *z = (double *)ws->full; /* interleaved re, im */
 	double step_c = cos(-2 * M_PI * cycles), step_s = sin(-2 * M_PI * cycles);
 	double pc = 1, ps = 0;
-	for (size_t k = 0; k < n; k++) {
+	for (long k = 0; k < n; k++) {
 		if (k % PHASOR_RESYNC == 0) { /* fmod keeps the phase exact for long signals */
 			double ph = -2 * M_PI * fmod(cycles * (double)k, 1.0);
 			pc = cos(ph);
 			ps = sin(ph);
 		}
 		double v = x[k] - mean;
-		zr[k] = v * pc;
-		zi[k] = v * ps;
+		z[2 * k] = v * pc;
+		z[2 * k + 1] = v * ps;
 		double c = pc * step_c - ps * step_s;
 		ps = ps * step_c + pc * step_s;
 		pc = c;
 	}
 	double h[order + 1];
 	bs_fir_lowpass(order, (hi - lo) / 2 / (fs / 2), h);
-	/* 'same' convolution: output k is centred on input k. */
 	long half = order / 2;
-	for (long k = 0; k < (long)n; k++) {
-		double ar = 0, ai = 0;
-		long j0 = k + half - (long)n + 1 > 0 ? k + half - (long)n + 1 : 0;
-		long j1 = k + half < order ? k + half : order;
-		for (long j = j0; j <= j1; j++) {
-			ar += h[j] * zr[k + half - j];
-			ai += h[j] * zi[k + half - j];
+	int odd_taps = order % 2 == 0; /* a centre tap exists */
+#ifdef __SSE2__
+	__m128d hv[half + 1]; /* taps broadcast once, not per sample */
+	for (long j = 0; j <= half; j++)
+		hv[j] = _mm_set1_pd(h[j]);
+#endif
+	for (long k = 0; k < n; k++) {
+		double re, im;
+		if (k < half || k + half >= n || !odd_taps) {
+			fir_edge(z, n, h, order, k, &re, &im);
+		} else {
+#ifdef __SSE2__
+			/* Two accumulators halve the chain of dependent additions. */
+			const double *up = z + 2 * (k + half), *down = z + 2 * (k - half);
+			__m128d acc = _mm_mul_pd(hv[half], _mm_load_pd(z + 2 * k));
+			__m128d acc2 = _mm_setzero_pd();
+			long j = 0;
+			for (; j + 1 < half; j += 2) {
+				__m128d p0 = _mm_add_pd(_mm_load_pd(up - 2 * j), _mm_load_pd(down + 2 * j));
+				__m128d p1 = _mm_add_pd(_mm_load_pd(up - 2 * j - 2),
+							_mm_load_pd(down + 2 * j + 2));
+				acc = _mm_add_pd(acc, _mm_mul_pd(hv[j], p0));
+				acc2 = _mm_add_pd(acc2, _mm_mul_pd(hv[j + 1], p1));
+			}
+			if (j < half)
+				acc = _mm_add_pd(acc, _mm_mul_pd(hv[j], _mm_add_pd(_mm_load_pd(up - 2 * j),
+									  _mm_load_pd(down + 2 * j))));
+			acc = _mm_add_pd(acc, acc2);
+			_Alignas(16) double out[2];
+			_mm_store_pd(out, acc);
+			re = out[0];
+			im = out[1];
+#else
+			re = h[half] * z[2 * k];
+			im = h[half] * z[2 * k + 1];
+			for (long j = 0; j < half; j++) {
+				re += h[j] * (z[2 * (k + half - j)] + z[2 * (k - half + j)]);
+				im += h[j] * (z[2 * (k + half - j) + 1] + z[2 * (k - half + j) + 1]);
+			}
+#endif
 		}
-		env[k] = 2 * magnitude(ar, ai);
+		env[k] = 2 * magnitude(re, im);
 	}
 }
 
