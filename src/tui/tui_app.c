@@ -110,9 +110,14 @@ int tui_app_run(tui_state *st, const tui_app_opts *opts)
 	st->dirty = TUI_DIRTY_ALL;
 
 	while (!st->quit && !quit_signal) {
-		tui_drive_submit(st, w);
+		/* Collect first: a finished job may let the next one start now. */
 		tui_drive_collect(st, w);
+		tui_drive_submit(st, w);
 		tui_screen_draw(&scr, st);
+		if (tui_drive_export(st)) {
+			tui_screen_draw(&scr, st);
+			continue;
+		}
 
 		struct pollfd fds[2] = { { STDIN_FILENO, POLLIN, 0 },
 					 { tui_worker_fd(w), POLLIN, 0 } };

@@ -96,6 +96,7 @@ static int print(batch *b, const char *what)
 static void press(batch *b, int key)
 {
 	tui_handle_key(b->st, key);
+	tui_drive_export(b->st);
 	tui_drive_submit(b->st, b->w);
 	tui_drive_collect(b->st, b->w);
 }

@@ -1,7 +1,23 @@
 /* tui_driver.c - state <-> worker (see tui_driver.h). */
 #include "tui/tui_driver.h"
 
+#include <stdio.h>
+
 #include <time.h>
+
+#include "tui/tui_actions.h"
+
+unsigned tui_drive_export(tui_state *st)
+{
+	if (!st->want_export)
+		return 0;
+	st->want_export = 0;
+	char dir[TUI_PATH_MAX];
+	snprintf(dir, sizeof dir, "%s", st->export_dir);
+	unsigned d = tui_action_export(st, dir);
+	st->dirty |= d;
+	return d;
+}
 
 void tui_drive_submit(tui_state *st, tui_worker *w)
 {

@@ -23,6 +23,12 @@ void tui_drive_submit(tui_state *st, tui_worker *w);
 unsigned tui_drive_collect(tui_state *st, tui_worker *w);
 
 /*
+ * Carry out an export the handlers asked for (st->want_export), after the
+ * "exporting" status has been drawn.  Returns the regions to redraw.
+ */
+unsigned tui_drive_export(tui_state *st);
+
+/*
  * Batch and bench: submit, then wait until the worker is idle and every
  * result is taken (at most timeout_s seconds).  Returns 0, or -1 on
  * timeout.

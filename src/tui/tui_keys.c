@@ -284,7 +284,10 @@ static unsigned h_accept(tui_state *st, int key)
 		d |= tui_action_save(st, st->line.text, 0);
 		break;
 	case TUI_PROMPT_EXPORT:
-		d |= tui_action_export(st, st->line.text);
+		/* Done by the loop after the status is on screen: it takes a while. */
+		snprintf(st->export_dir, sizeof st->export_dir, "%s", st->line.text);
+		st->want_export = 1;
+		tui_state_status(st, 0, "exporting to %s ...", st->export_dir);
 		break;
 	case TUI_PROMPT_LOAD:
 		d |= tui_action_load(st, st->line.text, 0);
@@ -373,6 +376,15 @@ static unsigned h_view(tui_state *st, int key)
 	int dir = key == 'V' ? -1 : 1;
 	st->view = (st->view + dir + TUI_VIEW_COUNT) % TUI_VIEW_COUNT;
 	return TUI_DIRTY_PLOT;
+}
+
+static unsigned h_zoom(tui_state *st, int key)
+{
+	(void)key;
+	st->zoom = !st->zoom;
+	tui_state_status(st, 0, st->zoom ? "waveforms: the last 4 ball passes"
+					 : "waveforms: plot.waveform_start_s to plot.waveform_end_s");
+	return TUI_DIRTY_PLOT | TUI_DIRTY_STATUS;
 }
 
 static unsigned h_teach(tui_state *st, int key)
@@ -527,6 +539,8 @@ static const tui_binding table[] = {
 	{ NORMAL, { 'p', 0 }, "p", "pin this run as the baseline", h_pin },
 	{ NORMAL, { 'P', 0 }, "P", "clear the baseline", h_unpin },
 	{ NORMAL, { 'v', 'V', 0 }, "v/V", "next / previous plot view", h_view },
+	{ NORMAL, { 'z', 0 }, "z", "zoom waveforms to the last 4 ball passes / full span",
+	  h_zoom },
 	{ NORMAL, { 't', 0 }, "t", "teaching mode: the defect-length study", h_teach },
 	{ NORMAL, { ']', 0 }, "]", "next paper defect length", h_teach_next },
 	{ NORMAL, { '[', 0 }, "[", "previous paper defect length", h_teach_prev },

@@ -139,7 +139,7 @@ int tui_readouts_lines(const tui_state *st, int width, tui_text_line *out, int m
 	bs_derived d;
 	bs_error err;
 	if (n < max && bs_derive(&st->sc, &d, &err) == BS_OK) {
-		snprintf(tmp, sizeof tmp, "BPFO %.2f  BPFI %.2f  shaft %.1f Hz", d.freq.bpfo,
+		snprintf(tmp, sizeof tmp, "BPFO %.2f BPFI %.2f shaft %.1f Hz", d.freq.bpfo,
 			 d.freq.bpfi, d.freq.shaft);
 		tui_text_fit(out[n].text, sizeof out[n].text, tmp, width, 0);
 		out[n++].role = TUI_ROLE_TEXT;

@@ -85,6 +85,8 @@ typedef struct tui_state {
 	int view;                 /* tui_view */
 	int teach;                /* 1 in teaching mode */
 	int autorun;              /* 1: every accepted edit starts a run */
+	int zoom;                 /* 1: waveforms show the last few ball passes */
+	int want_export;          /* export into export_dir once the screen shows it */
 	int ensemble;             /* ensemble members after each run; 0 = off */
 
 	/* The last ensemble summary, valid for the scenario it was run on. */

@@ -28,8 +28,11 @@ const char *tui_view_tab(int i, int *count)
 
 void tui_view_tab_extra(const tui_state *st, char *buf, size_t size)
 {
-	snprintf(buf, size, "%sauto-run %s", st->teach ? "TEACHING  " : "",
-		 st->autorun ? "ON" : "off");
+	if (st->teach)
+		snprintf(buf, size, "TEACHING");
+	else
+		snprintf(buf, size, "auto-run %s%s", st->autorun ? "ON" : "off",
+			 st->ensemble ? "  ensembles" : "");
 }
 
 int tui_view_form(const tui_state *st, int width, int height, tui_form_line *out)
@@ -242,7 +245,7 @@ const char *tui_view_name(int view)
 }
 
 /* Sample range of the waveform span (plot prefs) inside the trace. */
-static void span(const bs_result *r, size_t *i0, size_t *n)
+static void span(const bs_result *r, int zoom, size_t *i0, size_t *n)
 {
 	const bs_trace *tr = &r->trace;
 	double a = (r->scenario.plot.waveform_start - tr->t0) * tr->fs;
@@ -255,6 +258,10 @@ static void span(const bs_result *r, size_t *i0, size_t *n)
 		a = 0;
 		b = (double)tr->n;
 	}
+	/* Zoomed: the last four ball passes (1/BPFO each) of the span. */
+	double pass = r->derived.freq.bpfo > 0 ? tr->fs / r->derived.freq.bpfo : 0;
+	if (zoom && pass > 0 && b - a > 4 * pass + 2)
+		a = b - 4 * pass;
 	*i0 = (size_t)a;
 	*n = (size_t)b - *i0;
 }
@@ -263,7 +270,7 @@ static void plot_wave(const tui_state *st, tui_grid *g, int y, int h, int acc, i
 {
 	const bs_result *r = st->current;
 	size_t i0, n;
-	span(r, &i0, &n);
+	span(r, st->zoom || st->teach, &i0, &n);
 	char title[128];
 	if (acc)
 		snprintf(title, sizeof title, "%s (%s) vs t (s)", st->utf8 ? "\xc3\xbf" : "y''",
