@@ -20,6 +20,7 @@ typedef struct bs_model {
 	double stiffness;           /* K, N/m^1.5 */
 	double damping;             /* C, N s/m */
 	double inv_mass;            /* 1/M, 1/kg */
+	double stiffness_per_mass;  /* K/M, the force scale folded into the ball tables */
 	double load;                /* W, N */
 	double clearance;           /* gamma, m */
 	double omega_cage;          /* rad/s */
@@ -30,6 +31,7 @@ typedef struct bs_model {
 	double sin_half_span;       /* sin(half_span): in defect when |sin(theta - alpha)| <= it */
 	double cos_alpha, sin_alpha;
 	double inv_pitch;           /* Z / (2 pi), balls per radian */
+	double inv_balls;           /* 1 / Z */
 	int reach;                  /* balls either side of the centre to test for membership */
 	int lanes;                  /* balls rounded up to even: the SIMD width is 2 */
 	/* cos, sin of 2 pi (i-1)/Z; the pad lane (i = Z when Z is odd) is 0, 0,
@@ -50,6 +52,10 @@ typedef struct bs_balls {
 	double t;                       /* s */
 	_Alignas(16) double c[BS_MAX_BALLS];
 	_Alignas(16) double s[BS_MAX_BALLS];
+	/* (K/M) cos, (K/M) sin: the acceleration a unit delta^1.5 gives, so the
+	 * stage evaluations save two multiplications on their critical path. */
+	_Alignas(16) double kc[BS_MAX_BALLS];
+	_Alignas(16) double ks[BS_MAX_BALLS];
 	double drop[BS_MAX_BALLS];      /* eq. (4) drop, m, for the balls in drop_known */
 	uint64_t in_defect;             /* by-time membership, bit i-1 for ball i */
 	uint64_t drop_known;            /* balls at or next to the defect, drop[] filled */

@@ -54,7 +54,9 @@ int bs_run(const bs_scenario *sc, const bs_run_hooks *hooks, bs_result *out,
 
 /*
  * Analyse a trace that is already filled: metrics and both spectra.
- * ws may be NULL (a workspace is made and freed) or one of the trace length.
+ * ws may be NULL (the calling thread's cached workspace is used: made on
+ * first use, remade for a new length, freed when the thread ends) or one of
+ * the trace length.
  */
 int bs_analyse(const bs_scenario *sc, const bs_derived *d, const bs_trace *tr,
 	       bs_fft_ws *ws, bs_spectrum *disp, bs_spectrum *env,

@@ -16,6 +16,7 @@ void bs_model_init(bs_model *m, const bs_scenario *sc, const bs_derived *d)
 	m->stiffness = d->stiffness;
 	m->damping = sc->bearing.damping;
 	m->inv_mass = 1 / sc->load.mass;
+	m->stiffness_per_mass = d->stiffness / sc->load.mass;
 	m->load = sc->load.radial;
 	m->clearance = sc->bearing.clearance;
 	m->omega_cage = d->omega_cage;
@@ -28,6 +29,7 @@ void bs_model_init(bs_model *m, const bs_scenario *sc, const bs_derived *d)
 	/* In-defect test |sin(theta - alpha)| <= sin(half span): precise for small spans. */
 	m->sin_half_span = sin(m->half_span);
 	m->inv_pitch = m->balls / (2 * M_PI);
+	m->inv_balls = 1.0 / m->balls;
 	/* Balls whose offset from the centre can be within the half span: the
 	 * one just behind and the one just ahead, and more for wide defects. */
 	m->reach = (int)floor(m->half_span * m->inv_pitch + 1e-9);
@@ -71,15 +73,22 @@ void bs_model_balls_from(const bs_model *m, double t, double cc, double cs, bs_b
 	b->t = t;
 #ifdef __SSE2__
 	__m128d vc = _mm_set1_pd(cc), vs = _mm_set1_pd(cs);
+	__m128d km = _mm_set1_pd(m->stiffness_per_mass);
 	for (int p = 0; p < m->lanes; p += 2) {
 		__m128d bc = _mm_load_pd(m->ball_cos + p), bsn = _mm_load_pd(m->ball_sin + p);
-		_mm_store_pd(b->c + p, _mm_sub_pd(_mm_mul_pd(vc, bc), _mm_mul_pd(vs, bsn)));
-		_mm_store_pd(b->s + p, _mm_add_pd(_mm_mul_pd(vs, bc), _mm_mul_pd(vc, bsn)));
+		__m128d c = _mm_sub_pd(_mm_mul_pd(vc, bc), _mm_mul_pd(vs, bsn));
+		__m128d sn = _mm_add_pd(_mm_mul_pd(vs, bc), _mm_mul_pd(vc, bsn));
+		_mm_store_pd(b->c + p, c);
+		_mm_store_pd(b->s + p, sn);
+		_mm_store_pd(b->kc + p, _mm_mul_pd(km, c));
+		_mm_store_pd(b->ks + p, _mm_mul_pd(km, sn));
 	}
 #else
 	for (int i = 0; i < m->lanes; i++) {
 		b->c[i] = cc * m->ball_cos[i] - cs * m->ball_sin[i];
 		b->s[i] = cs * m->ball_cos[i] + cc * m->ball_sin[i];
+		b->kc[i] = m->stiffness_per_mass * b->c[i];
+		b->ks[i] = m->stiffness_per_mass * b->s[i];
 	}
 #endif
 	b->in_defect = 0;
@@ -89,7 +98,7 @@ void bs_model_balls_from(const bs_model *m, double t, double cc, double cs, bs_b
 	/* Only the balls nearest the defect centre can be in it: with a span
 	 * below the ball pitch that is one ball, at most two. */
 	double q = (m->alpha - m->omega_cage * t) * m->inv_pitch; /* centre, in ball pitches */
-	long turns = (long)(q / m->balls);
+	long turns = (long)(q * m->inv_balls);
 	if (q < (double)turns * m->balls)
 		turns--;
 	/* The ball just behind the centre, + Z so that the loop below stays positive. */
@@ -98,7 +107,9 @@ void bs_model_balls_from(const bs_model *m, double t, double cc, double cs, bs_b
 	 * that ends on an edge counts its ball in, whatever round-off says. */
 	double reach_known = m->sin_half_span * (1 + 1e-6) + 1e-12;
 	for (int k = near - m->reach; k <= near + 1 + m->reach; k++) {
-		int i = k % m->balls;
+		int i = k; /* k mod Z without a division: k lies in [0, 3Z) */
+		while (i >= m->balls)
+			i -= m->balls;
 		double c = b->c[i], s = b->s[i];
 		double along = c * m->cos_alpha + s * m->sin_alpha;  /* cos(theta - alpha) */
 		double across = fabs(s * m->cos_alpha - c * m->sin_alpha); /* |sin(theta - alpha)| */
@@ -166,39 +177,53 @@ int bs_model_deriv(const bs_model *m, const bs_balls *b, uint64_t membership,
 		   const double s[4], double ds[4])
 {
 #ifdef __SSE2__
-	static const _Alignas(16) double no_drop[BS_MAX_BALLS];
 	/* Balls in contact per pair of lanes, by movemask: 0, 1, 1, 2. */
 	static const int pair_count[4] = { 0, 1, 1, 2 };
 	uint64_t in = membership == BS_MEMBERSHIP_BY_TIME ? b->in_defect : membership;
-	_Alignas(16) double drop_buf[BS_MAX_BALLS];
-	const double *drop = no_drop;
-	if (in) { /* some ball is in the defect: rarely, so the common path skips this */
-		memset(drop_buf, 0, (size_t)m->lanes * sizeof drop_buf[0]);
-		for (uint64_t rest = in; rest; rest &= rest - 1) {
-			int i = __builtin_ctzll(rest);
-			drop_buf[i] = table_drop(m, b, i);
-		}
-		drop = drop_buf;
-	}
-	/* Eqs. (5)-(6) two balls at a time; the pad lane has c = s = 0. */
-	__m128d x = _mm_set1_pd(s[0]), y = _mm_set1_pd(s[1]);
-	__m128d gamma = _mm_set1_pd(m->clearance), k = _mm_set1_pd(m->stiffness);
-	__m128d zero = _mm_setzero_pd(), fx = zero, fy = zero;
+	/* Eqs. (5)-(7) two balls at a time; the pad lane has c = s = 0.  The
+	 * damping and load terms do not wait for the contact forces.  Values
+	 * stay in registers: a vector reload of scalar stores would stall. */
+	double base_x = -m->damping * m->inv_mass * s[2];
+	double base_y = (-m->load - m->damping * s[3]) * m->inv_mass;
+	__m128d x = _mm_set1_pd(s[0]), y = _mm_set1_pd(s[1]), zero = _mm_setzero_pd();
+	__m128d gamma = _mm_set1_pd(m->clearance);
+	__m128d ax0 = zero, ay0 = zero, ax1 = zero, ay1 = zero; /* two chains, even/odd pairs */
 	int contacts = 0;
 	for (int p = 0; p < m->lanes; p += 2) {
-		__m128d c = _mm_load_pd(b->c + p), sn = _mm_load_pd(b->s + p);
-		__m128d d = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(x, c), _mm_mul_pd(y, sn)), gamma);
-		d = _mm_sub_pd(d, _mm_load_pd(drop + p));
-		contacts += pair_count[_mm_movemask_pd(_mm_cmpgt_pd(d, zero))];
+		__m128d off = gamma;
+		if (in & ((uint64_t)3 << p)) { /* a ball of this pair is in the defect: rare */
+			double d0 = in & ((uint64_t)1 << p) ? table_drop(m, b, p) : 0;
+			double d1 = in & ((uint64_t)2 << p) ? table_drop(m, b, p + 1) : 0;
+			off = _mm_add_pd(gamma, _mm_set_pd(d1, d0));
+		}
+		__m128d d = _mm_add_pd(_mm_mul_pd(x, _mm_load_pd(b->c + p)),
+				       _mm_mul_pd(y, _mm_load_pd(b->s + p)));
+		d = _mm_sub_pd(d, off);
+		int touching = _mm_movemask_pd(_mm_cmpgt_pd(d, zero));
+		if (!touching) /* most pairs: skip the square root */
+			continue;
+		contacts += pair_count[touching];
 		d = _mm_max_pd(d, zero); /* a ball out of contact carries nothing */
-		__m128d f = _mm_mul_pd(k, _mm_mul_pd(d, _mm_sqrt_pd(d)));
-		fx = _mm_add_pd(fx, _mm_mul_pd(f, c));
-		fy = _mm_add_pd(fy, _mm_mul_pd(f, sn));
+		__m128d f = _mm_mul_pd(d, _mm_sqrt_pd(d)); /* delta^1.5; K/M is in kc, ks */
+		__m128d fx = _mm_mul_pd(f, _mm_load_pd(b->kc + p));
+		__m128d fy = _mm_mul_pd(f, _mm_load_pd(b->ks + p));
+		if (p & 2) {
+			ax1 = _mm_add_pd(ax1, fx);
+			ay1 = _mm_add_pd(ay1, fy);
+		} else {
+			ax0 = _mm_add_pd(ax0, fx);
+			ay0 = _mm_add_pd(ay0, fy);
+		}
 	}
-	_Alignas(16) double fxs[2], fys[2];
-	_mm_store_pd(fxs, fx);
-	_mm_store_pd(fys, fy);
-	accelerations(m, s, fxs[0] + fxs[1], fys[0] + fys[1], ds);
+	ax0 = _mm_add_pd(ax0, ax1);
+	ay0 = _mm_add_pd(ay0, ay1);
+	/* Horizontal sums, lane 0 + lane 1. */
+	double fx_sum = _mm_cvtsd_f64(_mm_add_sd(ax0, _mm_unpackhi_pd(ax0, ax0)));
+	double fy_sum = _mm_cvtsd_f64(_mm_add_sd(ay0, _mm_unpackhi_pd(ay0, ay0)));
+	ds[0] = s[2];
+	ds[1] = s[3];
+	ds[2] = base_x - fx_sum;
+	ds[3] = base_y - fy_sum;
 	/* The pad lane (c = s = 0) touches only under preload: do not count it. */
 	if (m->lanes > m->balls && -m->clearance > 0)
 		contacts--;

@@ -5,6 +5,7 @@
 #include "bearingsim/run.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <string.h>
 #include <time.h>
 
@@ -19,17 +20,40 @@ static double thread_cpu_seconds(void)
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/*
+ * One FFT workspace per thread, kept between runs: its buffers are a few
+ * MiB whose fresh pages cost more to fault in than the transforms do.  A
+ * thread-specific key (not shared state) frees it when the thread ends.
+ */
+static pthread_key_t ws_key;
+static pthread_once_t ws_once = PTHREAD_ONCE_INIT;
+
+static void free_cached_ws(void *ws) { bs_fft_ws_free(ws); }
+
+static void make_ws_key(void) { pthread_key_create(&ws_key, free_cached_ws); }
+
+/* The calling thread's workspace for length n (made or remade as needed). */
+static bs_fft_ws *thread_ws(size_t n, bs_error *err)
+{
+	pthread_once(&ws_once, make_ws_key);
+	bs_fft_ws *ws = pthread_getspecific(ws_key);
+	if (ws && bs_fft_ws_length(ws) == n)
+		return ws;
+	bs_fft_ws_free(ws);
+	pthread_setspecific(ws_key, NULL);
+	ws = bs_fft_ws_new(n, err);
+	if (ws)
+		pthread_setspecific(ws_key, ws);
+	return ws;
+}
+
 int bs_analyse(const bs_scenario *sc, const bs_derived *d, const bs_trace *tr,
 	       bs_fft_ws *ws, bs_spectrum *disp, bs_spectrum *env, bs_metrics *m,
 	       bs_error *err)
 {
 	int rc = BS_OK;
-	bs_fft_ws *own = NULL;
-	if (!ws) {
-		own = ws = bs_fft_ws_new(tr->n, err);
-		if (!ws)
-			return err ? (int)err->status : BS_ERR_FFT;
-	}
+	if (!ws && !(ws = thread_ws(tr->n, err)))
+		return err ? (int)err->status : BS_ERR_FFT;
 	memset(m, 0, sizeof *m);
 	bs_signal_stats_compute(tr->x, tr->n, &m->x);
 	bs_signal_stats_compute(tr->y, tr->n, &m->y);
@@ -57,7 +81,6 @@ int bs_analyse(const bs_scenario *sc, const bs_derived *d, const bs_trace *tr,
 out:
 	if (rc == BS_ERR_NOMEM)
 		bs_error_set(err, rc, "", "cannot allocate the spectra");
-	bs_fft_ws_free(own);
 	return rc;
 }
 
