@@ -17,7 +17,9 @@
 #include "cli/signals.h"
 #include "cli/trace_csv.h"
 #include "config/reference_file.h"
+#include "io/dirs.h"
 #include "io/display_units.h"
+#include "plot/figures.h"
 #include "io/json.h"
 
 typedef struct run_opts {
@@ -25,6 +27,9 @@ typedef struct run_opts {
 	int json;
 	int quiet;
 	const char *csv;
+	const char *figures;  /* --figures DIR */
+	const char *formats;  /* --format png,pdf,svg */
+	const char *theme;    /* --theme NAME */
 	bs_cli_trust trust;   /* --ensemble, --check-convergence (run_ensemble.h) */
 } run_opts;
 
@@ -37,6 +42,10 @@ static void usage(FILE *fp)
 	bs_cli_trust_usage(fp);
 	fputs("  --json               one JSON object on stdout, SI units\n"
 	      "  --csv FILE           write the analysis window (t, x, y, vx, vy, ax, ay)\n"
+	      "  --figures DIR        write the report, orbit, waveform, spectrum and envelope\n"
+	      "                       figures into DIR (created if missing)\n"
+	      "  --format LIST        figure formats, png,pdf,svg (default png)\n"
+	      "  --theme NAME         figure theme: light, dark, print or a file\n"
 	      "  --quiet              no progress bar\n"
 	      "  -h, --help           this text\n", fp);
 }
@@ -61,6 +70,12 @@ static int parse(run_opts *o, int argc, char **argv)
 			o->csv = argv[++i];
 		} else if (strncmp(a, "--csv=", 6) == 0) {
 			o->csv = a + 6;
+		} else if (strcmp(a, "--figures") == 0 && i + 1 < argc) {
+			o->figures = argv[++i];
+		} else if (strcmp(a, "--format") == 0 && i + 1 < argc) {
+			o->formats = argv[++i];
+		} else if (strcmp(a, "--theme") == 0 && i + 1 < argc) {
+			o->theme = argv[++i];
 		} else if ((r = bs_cli_trust_option(&o->trust, argc, argv, &i)) != 0) {
 			if (r < 0)
 				return BS_EXIT_USAGE;
@@ -104,6 +119,44 @@ static void print_table(const bs_result *r, const bs_reference *ref,
 		fputc('\n', stdout);
 	bs_report_warnings(stdout, r);
 	bs_cli_trust_print(stdout, trust, utf8);
+}
+
+/* The stem of the figure files: the scenario file's name, or "run". */
+static void figure_stem(const run_opts *o, char *stem, size_t size)
+{
+	const char *file = o->scenario.file;
+	const char *base = file ? strrchr(file, '/') : NULL;
+	base = base ? base + 1 : file;
+	if (!base || !*base) {
+		snprintf(stem, size, "run");
+		return;
+	}
+	snprintf(stem, size, "%s", base);
+	char *dot = strrchr(stem, '.');
+	if (dot && dot != stem)
+		*dot = '\0';
+}
+
+/* --figures: the figure set of the run, the written paths on stderr. */
+static int write_figures(const run_opts *o, const bs_result *r)
+{
+	bs_error err;
+	if (bs_make_dirs(o->figures, &err)) {
+		fprintf(stderr, "bearingsim: --figures %s\n", err.msg);
+		return BS_EXIT_USAGE;
+	}
+	char stem[256], list[4096] = "";
+	figure_stem(o, stem, sizeof stem);
+	bs_figure_opts fo = { .formats = o->formats, .theme = o->theme };
+	int rc = bs_figures_write_run(r, o->figures, stem, &fo, list, sizeof list, &err);
+	if (rc) {
+		fprintf(stderr, "bearingsim: --figures %s\n", err.msg);
+		return bs_exit_status(rc);
+	}
+	if (!o->quiet)
+		fprintf(stderr, "figures:\n%s%s", list,
+			list[0] && list[strlen(list) - 1] != '\n' ? "\n" : "");
+	return 0;
 }
 
 int bs_exit_status(int status)
@@ -161,6 +214,10 @@ int bs_cmd_run(int argc, char **argv)
 		fprintf(stderr, "bearingsim: --csv %s\n", err.msg);
 		bs_result_done(&r);
 		return bs_exit_status(rc);
+	}
+	if (o.figures && (rc = write_figures(&o, &r))) {
+		bs_result_done(&r);
+		return rc;
 	}
 	if (bs_cli_trust_wanted(&o.trust) &&
 	    (rc = bs_cli_trust_run(&o.trust, &sc, o.quiet || o.json))) {

@@ -24,6 +24,7 @@
 #include "config/sweep_file.h"
 #include "io/atomic_file.h"
 #include "io/display_units.h"
+#include "io/dirs.h"
 #include "plot/sweep_figures.h"
 
 #define MAX_VARY BS_SWEEP_MAX_AXES
@@ -234,12 +235,12 @@ static void on_progress(void *user, const bs_sweep_progress *p)
 	bs_progress_update(user, p->done, (double)p->total);
 }
 
-/* A directory we can write figures into, or a message and exit status 2. */
+/* A folder to write figures into (created if missing), or a message and exit 2. */
 static int check_dir(const char *dir)
 {
-	struct stat st;
-	if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
-		fprintf(stderr, "bearingsim: --figures %s: not a directory\n", dir);
+	bs_error err;
+	if (bs_make_dirs(dir, &err)) {
+		fprintf(stderr, "bearingsim: --figures %s\n", err.msg);
 		return BS_EXIT_USAGE;
 	}
 	if (access(dir, W_OK) != 0) {

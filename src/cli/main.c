@@ -17,6 +17,7 @@ static const command commands[] = {
 	{ "info", bs_cmd_info, "derived quantities (stiffness, defect, fault frequencies)" },
 	{ "params", bs_cmd_params, "list every parameter with unit, default and range" },
 	{ "presets", bs_cmd_presets, "list the bearing and scheme presets" },
+	{ "plot", bs_cmd_plot, "simulate a scenario and write one figure (PNG, PDF, SVG)" },
 	{ "tui", bs_cmd_tui, "the interactive workbench (default with no command on a terminal)" },
 	{ "sweep", bs_cmd_sweep, "run a grid of scenarios in parallel (parameter study)" },
 	{ "merge", bs_cmd_merge, "join the CSV or JSON parts of a sharded sweep" },

@@ -170,8 +170,12 @@ expect_error "bad shard" 2 '--shard "3/2"' "1 <= K <= N" -- sweep --vary defect.
 expect_error "bad jobs" 2 "--jobs 0" -- sweep --vary defect.length_mm=0.5 --jobs 0
 expect_error "bad output dir" 2 "--csv" -- sweep $short --vary defect.length_mm=0.5 \
 	--csv "$tmp/missing/x.csv"
-expect_error "bad figures dir" 2 "--figures" "not a directory" \
-	-- sweep $short --vary defect.length_mm=0.5 --figures "$tmp/missing"
+: > "$tmp/plain-file"
+expect_error "bad figures dir" 2 "--figures" "Not a directory" \
+	-- sweep $short --vary defect.length_mm=0.5 --figures "$tmp/plain-file/figs"
+if sh -c "\"$bin\" sweep $short --vary defect.length_mm=0.5 --quiet --figures \"$tmp/new/figs\" > /dev/null" &&
+   [ -e "$tmp/new/figs/sweep-metrics.png" ]; then ok "--figures creates its folder"
+else bad "--figures did not create its folder"; fi
 if [ ! -e "$tmp/no.csv" ]; then ok "bad input writes no file"; else bad "bad input wrote a file"; fi
 
 # Ctrl-C: the finished rows are written, the exit status is 130.
