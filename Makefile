@@ -31,6 +31,8 @@ ifneq ($(SANITIZE),)
 BASE_CFLAGS += -fsanitize=$(SANITIZE) -fno-omit-frame-pointer -fno-sanitize-recover=all
 LDFLAGS += -fsanitize=$(SANITIZE)
 B := build-san
+export LSAN_OPTIONS ?= suppressions=$(CURDIR)/tests/lsan.supp
+export UBSAN_OPTIONS ?= print_stacktrace=1
 endif
 
 # Library flags come from pkg-config once, cached in $(B)/config.mk; making

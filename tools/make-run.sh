@@ -45,5 +45,8 @@ section "The paper's defect-length study (examples/paper/length-study.cfg), 8 me
 	--figures "$out/light" --format png,pdf --csv "$out/length-study.csv"
 
 section "Figures"
-echo "The paper's figures are in $out/light and $out/print (PNG and PDF):"
-ls "$out/light" | sed 's/^/  /' | head -40
+echo "The paper's figures are in $out/light and $out/print, PNG and PDF:"
+echo "  Figs. 6-8   {normal,rectangular-0.5mm,halfsine-0.5mm}-report  (and -orbit, -waveform, -spectrum, -envelope)"
+echo "  Figs. 9-10  compare-waveform, compare-spectrum, compare-envelope"
+echo "  Figs. 11-13 sweep-envelope-rectangular, sweep-envelope-halfsine, sweep-metrics (light only)"
+echo "  ($(ls "$out/light" "$out/print" | grep -c '\.pdf$') PDF and $(ls "$out/light" "$out/print" | grep -c '\.png$') PNG files; the study's table is $out/length-study.csv)"

@@ -94,10 +94,7 @@ static void print_json(const bs_result *r, const bs_cli_trust *trust)
 	bs_json j;
 	bs_json_init(&j, stdout, 1);
 	bs_json_object_begin(&j, NULL);
-	bs_json_string(&j, "version", BS_VERSION);
-	bs_json_scenario(&j, &r->scenario);
-	bs_json_derived(&j, &r->scenario, &r->derived);
-	bs_json_result_body(&j, r);
+	bs_json_run(&j, r);
 	bs_cli_trust_json(&j, trust);
 	bs_json_object_end(&j);
 	bs_json_finish(&j);

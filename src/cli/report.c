@@ -262,3 +262,11 @@ void bs_json_result_body(bs_json *j, const bs_result *r)
 		bs_json_string(j, NULL, bs_result_warning(r, i));
 	bs_json_array_end(j);
 }
+
+void bs_json_run(bs_json *j, const bs_result *r)
+{
+	bs_json_string(j, "version", BS_VERSION);
+	bs_json_scenario(j, &r->scenario);
+	bs_json_derived(j, &r->scenario, &r->derived);
+	bs_json_result_body(j, r);
+}

@@ -41,6 +41,13 @@ void bs_json_derived(bs_json *j, const bs_scenario *sc, const bs_derived *d);
 /* Members "solver", "window", "metrics" (SI) and "warnings" of a run. */
 void bs_json_result_body(bs_json *j, const bs_result *r);
 
+/*
+ * The members of `bearingsim run --json` for r, inside an object the caller
+ * opened: "version", "scenario", "derived", "solver", "window", "metrics",
+ * "warnings".
+ */
+void bs_json_run(bs_json *j, const bs_result *r);
+
 /* Number of warnings for r, and the i-th one (static text). */
 int bs_result_warning_count(const bs_result *r);
 const char *bs_result_warning(const bs_result *r, int i);

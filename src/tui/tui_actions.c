@@ -122,8 +122,7 @@ unsigned tui_action_export(tui_state *st, const char *dir)
 		tui_state_status(st, 1, "export stopped after %d file(s): %s", n, err.msg);
 		return TUI_DIRTY_STATUS;
 	}
-	tui_state_status(st, 0, "exported %d files to %s%s", n, where,
-			 tui_export_has_figures() ? "" : " (metrics only: no figure support)");
+	tui_state_status(st, 0, "exported %d files to %s", n, where);
 	return TUI_DIRTY_STATUS;
 }
 

@@ -21,7 +21,4 @@ int tui_export_run(const bs_result *r, const char *dir, const char *stem, char *
 /* Write the metrics JSON of r to path atomically (as `run --json`). */
 int tui_export_json(const bs_result *r, const char *path, bs_error *err);
 
-/* 1 when this build can write figures (plot/figures.h was present). */
-int tui_export_has_figures(void);
-
 #endif /* BS_TUI_EXPORT_H */
