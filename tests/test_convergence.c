@@ -22,11 +22,7 @@
  *    comes out 2.2-3.0.  Edge alignment cannot fix this; only shorter
  *    steps near each contact change can, which dp54's error control does.
  */
-#include <stdarg.h>
-#include <stddef.h>
-#include <stdint.h>
-#include <setjmp.h>
-#include <cmocka.h>
+#include "bs_test.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -35,14 +31,6 @@
 
 #include "bearingsim/bearingsim.h"
 #include "bearingsim/convergence.h"
-
-#define CHECK_RANGE(v, lo, hi)                                                       \
-	do {                                                                         \
-		double v_ = (v);                                                     \
-		if (!(v_ >= (lo) && v_ <= (hi)))                                     \
-			fail_msg("%s = %.6g not in [%.6g, %.6g]", #v, v_, (double)(lo), \
-				 (double)(hi));                                      \
-	} while (0)
 
 static void base(bs_scenario *sc, int shape, double ld_mm, double clearance_um)
 {

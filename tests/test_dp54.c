@@ -5,11 +5,7 @@
  * scenario with each other, which needs no steady state, and the cases are
  * non-chaotic over these spans so differences measure the solver only.
  */
-#include <stdarg.h>
-#include <stddef.h>
-#include <stdint.h>
-#include <setjmp.h>
-#include <cmocka.h>
+#include "bs_test.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -19,15 +15,6 @@
 #include "bearingsim/bearingsim.h"
 #include "core/sim_internal.h"
 #include "core/dp54.h"
-
-/* Fail with the value shown when v is outside [lo, hi]. */
-#define CHECK_RANGE(v, lo, hi)                                                       \
-	do {                                                                         \
-		double v_ = (v);                                                     \
-		if (!(v_ >= (lo) && v_ <= (hi)))                                     \
-			fail_msg("%s = %.6g not in [%.6g, %.6g]", #v, v_, (double)(lo), \
-				 (double)(hi));                                      \
-	} while (0)
 
 static void base(bs_scenario *sc, int shape, double ld_mm, double duration)
 {

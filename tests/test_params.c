@@ -59,6 +59,13 @@ static void table_is_well_formed(void **state)
 			assert_int_equal(count - 1, (int)p[i].max);
 		}
 		assert_ptr_equal(bs_param_find(p[i].key), &p[i]);
+		/* A group's rows are adjacent: a group never starts twice. */
+		if (bs_param_starts_group(p, i))
+			for (size_t j = 0; j < i; j++)
+				assert_false(bs_param_group_length(&p[j]) ==
+						     bs_param_group_length(&p[i]) &&
+					     strncmp(p[j].key, p[i].key,
+						     bs_param_group_length(&p[i])) == 0);
 	}
 	/* Keys the issue names must exist. */
 	static const char *const required[] = {

@@ -41,6 +41,12 @@ typedef struct bs_param {
 /* The table, in display order (grouped by section); *count gets its length. */
 const bs_param *bs_params(size_t *count);
 
+/* Length of the group part of p's key: 6 for "defect.length_mm". */
+size_t bs_param_group_length(const bs_param *p);
+
+/* 1 when row i of the table starts a group (rows of a group are adjacent). */
+int bs_param_starts_group(const bs_param *table, size_t i);
+
 /* Row with this exact key, or NULL. */
 const bs_param *bs_param_find(const char *key);
 

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "bearingsim/bearingsim.h"
+#include "cli/options.h"
 #include "cli/progress.h"
 #include "cli/scenario_args.h"
 #include "cli/signals.h"
@@ -42,7 +43,7 @@ static void usage(FILE *fp)
 	      "  --theme NAME         light (default; print when NO_COLOR is set), dark,\n"
 	      "                       print, or a path to a theme file\n"
 	      "  --size WxH[mm|cm|in] page size, e.g. 180x120mm or 7x5in\n"
-	      "  --dpi N              PNG resolution (default 300)\n"
+	      "  --dpi N              PNG resolution (default 200)\n"
 	      "  --markers LIST       fault frequencies to mark: bpfo,bpfi,bsf,2bsf,ftf, all\n"
 	      "                       or none (default bpfo; VCF for a normal bearing)\n"
 	      "  --title TEXT         title instead of the case description\n"
@@ -55,19 +56,6 @@ static void usage(FILE *fp)
 	      "  -h, --help           this text\n", fp);
 }
 
-/* "--name VALUE" or "--name=VALUE"; returns the value or NULL. */
-static const char *opt_value(const char *name, int argc, char **argv, int *i)
-{
-	size_t len = strlen(name);
-	const char *a = argv[*i];
-	if (strncmp(a, name, len) != 0)
-		return NULL;
-	if (a[len] == '=')
-		return a + len + 1;
-	if (a[len] == '\0' && *i + 1 < argc)
-		return argv[++*i];
-	return NULL;
-}
 
 static int parse(plot_opts *o, int argc, char **argv)
 {
@@ -83,12 +71,12 @@ static int parse(plot_opts *o, int argc, char **argv)
 			return -1;
 		} else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
 			o->quiet = 1;
-		} else if ((v = opt_value("-o", argc, argv, &i)) ||
-			   (v = opt_value("--output", argc, argv, &i))) {
+		} else if ((r = bs_cli_opt_value("plot", "-o", argc, argv, &i, &v)) > 0 ||
+			   (r = bs_cli_opt_value("plot", "--output", argc, argv, &i, &v)) > 0) {
 			o->output = v;
-		} else if ((v = opt_value("--theme", argc, argv, &i))) {
+		} else if ((r = bs_cli_opt_value("plot", "--theme", argc, argv, &i, &v)) > 0) {
 			o->fig.theme = v;
-		} else if ((v = opt_value("--size", argc, argv, &i))) {
+		} else if ((r = bs_cli_opt_value("plot", "--size", argc, argv, &i, &v)) > 0) {
 			if (bs_figure_parse_size(v, &o->fig.width_mm, &o->fig.height_mm) ||
 			    o->fig.width_mm < 10 || o->fig.height_mm < 10 ||
 			    o->fig.width_mm > 2000 || o->fig.height_mm > 2000) {
@@ -96,7 +84,7 @@ static int parse(plot_opts *o, int argc, char **argv)
 					"unit mm, cm or in, each 10 to 2000 mm (e.g. 180x120mm)\n", v);
 				return BS_EXIT_USAGE;
 			}
-		} else if ((v = opt_value("--dpi", argc, argv, &i))) {
+		} else if ((r = bs_cli_opt_value("plot", "--dpi", argc, argv, &i, &v)) > 0) {
 			char *end;
 			o->fig.dpi = strtod(v, &end);
 			if (*end || !(o->fig.dpi >= 30 && o->fig.dpi <= 2400)) {
@@ -104,23 +92,23 @@ static int parse(plot_opts *o, int argc, char **argv)
 					"from 30 to 2400\n", v);
 				return BS_EXIT_USAGE;
 			}
-		} else if ((v = opt_value("--markers", argc, argv, &i))) {
+		} else if ((r = bs_cli_opt_value("plot", "--markers", argc, argv, &i, &v)) > 0) {
 			if (bs_figure_parse_markers(v, &o->fig.markers)) {
 				fprintf(stderr, "bearingsim plot: --markers \"%s\": expected a list of "
 					"bpfo, bpfi, bsf, 2bsf, ftf, or all, or none\n", v);
 				return BS_EXIT_USAGE;
 			}
-		} else if ((v = opt_value("--title", argc, argv, &i))) {
+		} else if ((r = bs_cli_opt_value("plot", "--title", argc, argv, &i, &v)) > 0) {
 			o->fig.title = v;
-		} else if ((v = opt_value("--caption", argc, argv, &i))) {
+		} else if ((r = bs_cli_opt_value("plot", "--caption", argc, argv, &i, &v)) > 0) {
 			o->fig.caption = v;
-		} else if ((v = opt_value("--label", argc, argv, &i))) {
+		} else if ((r = bs_cli_opt_value("plot", "--label", argc, argv, &i, &v)) > 0) {
 			if (o->nlabels == MAX_COMPARE + 1) {
 				fprintf(stderr, "bearingsim plot: at most %d --label\n", MAX_COMPARE + 1);
 				return BS_EXIT_USAGE;
 			}
 			o->labels[o->nlabels++] = v;
-		} else if ((v = opt_value("--compare", argc, argv, &i))) {
+		} else if ((r = bs_cli_opt_value("plot", "--compare", argc, argv, &i, &v)) > 0) {
 			if (o->ncompare == MAX_COMPARE) {
 				fprintf(stderr, "bearingsim plot: at most %d --compare\n", MAX_COMPARE);
 				return BS_EXIT_USAGE;

@@ -17,6 +17,7 @@
 #include "bearingsim/bearingsim.h"
 #include "bearingsim/ensemble.h"
 #include "bearingsim/sweep.h"
+#include "cli/options.h"
 #include "cli/progress.h"
 #include "cli/scenario_args.h"
 #include "cli/signals.h"
@@ -71,40 +72,6 @@ static void usage(FILE *fp)
 	      "  -h, --help           this text\n", fp);
 }
 
-/* "--name VALUE" or "--name=VALUE": 1 taken, 0 not this option, -1 missing value. */
-static int opt_value(const char *name, int argc, char **argv, int *i, const char **v)
-{
-	const char *a = argv[*i];
-	size_t len = strlen(name);
-	if (strncmp(a, name, len) != 0)
-		return 0;
-	if (a[len] == '=') {
-		*v = a + len + 1;
-		return 1;
-	}
-	if (a[len] != '\0')
-		return 0;
-	if (*i + 1 >= argc) {
-		fprintf(stderr, "bearingsim sweep: %s needs a value\n", name);
-		return -1;
-	}
-	*v = argv[++*i];
-	return 1;
-}
-
-static int parse_count(const char *opt, const char *text, int lo, int hi, int *out)
-{
-	char *end;
-	errno = 0;
-	long v = strtol(text, &end, 10);
-	if (end == text || *end || errno || v < lo || v > hi) {
-		fprintf(stderr, "bearingsim sweep: %s %s: give a whole number from %d to %d\n", opt,
-			text, lo, hi);
-		return -1;
-	}
-	*out = (int)v;
-	return 0;
-}
 
 static int parse(sweep_opts *o, int argc, char **argv)
 {
@@ -118,7 +85,7 @@ static int parse(sweep_opts *o, int argc, char **argv)
 		if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
 			usage(stdout);
 			return -1;
-		} else if ((r = opt_value("--vary", argc, argv, &i, &v)) != 0) {
+		} else if ((r = bs_cli_opt_value("sweep", "--vary", argc, argv, &i, &v)) != 0) {
 			if (r < 0)
 				return BS_EXIT_USAGE;
 			if (o->nvary == MAX_VARY) {
@@ -127,15 +94,15 @@ static int parse(sweep_opts *o, int argc, char **argv)
 				return BS_EXIT_USAGE;
 			}
 			o->vary[o->nvary++] = v;
-		} else if ((r = opt_value("--jobs", argc, argv, &i, &v)) != 0 ||
-			   (r = opt_value("-j", argc, argv, &i, &v)) != 0) {
-			if (r < 0 || parse_count("--jobs", v, 1, 1024, &o->jobs))
+		} else if ((r = bs_cli_opt_value("sweep", "--jobs", argc, argv, &i, &v)) != 0 ||
+			   (r = bs_cli_opt_value("sweep", "-j", argc, argv, &i, &v)) != 0) {
+			if (r < 0 || bs_cli_parse_int("sweep", "--jobs", v, 1, 1024, &o->jobs))
 				return BS_EXIT_USAGE;
-		} else if ((r = opt_value("--ensemble", argc, argv, &i, &v)) != 0) {
-			if (r < 0 || parse_count("--ensemble", v, 1, BS_ENSEMBLE_MAX_MEMBERS,
+		} else if ((r = bs_cli_opt_value("sweep", "--ensemble", argc, argv, &i, &v)) != 0) {
+			if (r < 0 || bs_cli_parse_int("sweep", "--ensemble", v, 1, BS_ENSEMBLE_MAX_MEMBERS,
 						 &o->ensemble))
 				return BS_EXIT_USAGE;
-		} else if ((r = opt_value("--perturbation", argc, argv, &i, &v)) != 0) {
+		} else if ((r = bs_cli_opt_value("sweep", "--perturbation", argc, argv, &i, &v)) != 0) {
 			char *end;
 			errno = 0;
 			double x = r > 0 ? strtod(v, &end) : 0;
@@ -147,7 +114,7 @@ static int parse(sweep_opts *o, int argc, char **argv)
 				return BS_EXIT_USAGE;
 			}
 			o->perturbation = x;
-		} else if ((r = opt_value("--csv", argc, argv, &i, &v)) != 0) {
+		} else if ((r = bs_cli_opt_value("sweep", "--csv", argc, argv, &i, &v)) != 0) {
 			if (r < 0)
 				return BS_EXIT_USAGE;
 			o->csv = v;
@@ -155,19 +122,19 @@ static int parse(sweep_opts *o, int argc, char **argv)
 			o->json = 1;
 		} else if (strncmp(a, "--json=", 7) == 0) {
 			o->json_file = a + 7;
-		} else if ((r = opt_value("--figures", argc, argv, &i, &v)) != 0) {
+		} else if ((r = bs_cli_opt_value("sweep", "--figures", argc, argv, &i, &v)) != 0) {
 			if (r < 0)
 				return BS_EXIT_USAGE;
 			o->figures = v;
-		} else if ((r = opt_value("--format", argc, argv, &i, &v)) != 0) {
+		} else if ((r = bs_cli_opt_value("sweep", "--format", argc, argv, &i, &v)) != 0) {
 			if (r < 0)
 				return BS_EXIT_USAGE;
 			o->formats = v;
-		} else if ((r = opt_value("--theme", argc, argv, &i, &v)) != 0) {
+		} else if ((r = bs_cli_opt_value("sweep", "--theme", argc, argv, &i, &v)) != 0) {
 			if (r < 0)
 				return BS_EXIT_USAGE;
 			o->theme = v;
-		} else if ((r = opt_value("--shard", argc, argv, &i, &v)) != 0) {
+		} else if ((r = bs_cli_opt_value("sweep", "--shard", argc, argv, &i, &v)) != 0) {
 			if (r < 0)
 				return BS_EXIT_USAGE;
 			o->shard = v;

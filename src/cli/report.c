@@ -167,18 +167,13 @@ void bs_json_scenario(bs_json *j, const bs_scenario *sc)
 	size_t n;
 	const bs_param *p = bs_params(&n);
 	bs_json_object_begin(j, "scenario");
-	const char *group = NULL;
-	size_t glen = 0;
 	for (size_t i = 0; i < n; i++) {
-		const char *dot = strchr(p[i].key, '.');
-		size_t len = (size_t)(dot - p[i].key);
-		if (!group || len != glen || strncmp(group, p[i].key, len) != 0) {
-			if (group)
+		const char *dot = p[i].key + bs_param_group_length(&p[i]);
+		if (bs_param_starts_group(p, i)) {
+			if (i)
 				bs_json_object_end(j);
-			group = p[i].key;
-			glen = len;
 			char name[32];
-			snprintf(name, sizeof name, "%.*s", (int)len, group);
+			snprintf(name, sizeof name, "%.*s", (int)(dot - p[i].key), p[i].key);
 			bs_json_object_begin(j, name);
 		}
 		if (p[i].type == BS_PARAM_CHOICE) {
@@ -191,7 +186,7 @@ void bs_json_scenario(bs_json *j, const bs_scenario *sc)
 			bs_json_number(j, dot + 1, bs_param_get(sc, &p[i]));
 		}
 	}
-	if (group)
+	if (n)
 		bs_json_object_end(j);
 	bs_json_object_end(j);
 }
@@ -228,17 +223,21 @@ void bs_json_derived(bs_json *j, const bs_scenario *sc, const bs_derived *d)
 	bs_json_object_end(j);
 }
 
-void bs_json_result_body(bs_json *j, const bs_result *r)
+void bs_json_stats(bs_json *j, const bs_solver_stats *st)
 {
-	const bs_solver_stats *st = &r->stats;
-	bs_json_object_begin(j, "solver");
-	bs_json_string(j, "method", bs_method_name(r->scenario.solver.method));
 	bs_json_int(j, "steps", st->steps);
 	bs_json_int(j, "rejected", st->rejected);
 	bs_json_int(j, "evaluations", st->evaluations);
 	bs_json_int(j, "edges", st->edges);
 	bs_json_number(j, "step_min", st->step_min);
 	bs_json_number(j, "step_max", st->step_max);
+}
+
+void bs_json_result_body(bs_json *j, const bs_result *r)
+{
+	bs_json_object_begin(j, "solver");
+	bs_json_string(j, "method", bs_method_name(r->scenario.solver.method));
+	bs_json_stats(j, &r->stats);
 	bs_json_number(j, "cpu_seconds", r->cpu_seconds);
 	bs_json_object_end(j);
 

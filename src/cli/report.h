@@ -38,6 +38,9 @@ void bs_json_scenario(bs_json *j, const bs_scenario *sc);
 /* The derived quantities as JSON object "derived", SI units. */
 void bs_json_derived(bs_json *j, const bs_scenario *sc, const bs_derived *d);
 
+/* The step statistics as members (steps, rejected, evaluations, edges, step_min, step_max). */
+void bs_json_stats(bs_json *j, const bs_solver_stats *st);
+
 /* Members "solver", "window", "metrics" (SI) and "warnings" of a run. */
 void bs_json_result_body(bs_json *j, const bs_result *r);
 

@@ -10,7 +10,9 @@
 #include <string.h>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "cli/progress.h"
+#include "cli/report.h"
 #include "cli/signals.h"
 #include "io/display_units.h"
 
@@ -24,45 +26,6 @@ void bs_cli_trust_init(bs_cli_trust *t)
 	t->perturbation = BS_ENSEMBLE_DEFAULT_PERTURBATION;
 }
 
-/* "--name VALUE" or "--name=VALUE": 1 taken, 0 not this option, -1 missing. */
-static int opt_value(const char *name, const char *alias, int argc, char **argv, int *i,
-		     const char **v)
-{
-	const char *a = argv[*i];
-	size_t len = strlen(name);
-	if (alias && strcmp(a, alias) == 0) {
-		len = strlen(alias);
-		name = alias;
-	} else if (strncmp(a, name, len) != 0) {
-		return 0;
-	}
-	if (a[len] == '=') {
-		*v = a + len + 1;
-		return 1;
-	}
-	if (a[len] != '\0')
-		return 0;
-	if (*i + 1 >= argc) {
-		fprintf(stderr, "bearingsim run: %s needs a value\n", name);
-		return -1;
-	}
-	*v = argv[++*i];
-	return 1;
-}
-
-static int parse_int(const char *opt, const char *text, int lo, int hi, int *out)
-{
-	char *end;
-	errno = 0;
-	long v = strtol(text, &end, 10);
-	if (end == text || *end || errno || v < lo || v > hi) {
-		fprintf(stderr, "bearingsim run: %s %s: give a whole number from %d to %d\n", opt,
-			text, lo, hi);
-		return -1;
-	}
-	*out = (int)v;
-	return 0;
-}
 
 int bs_cli_trust_option(bs_cli_trust *t, int argc, char **argv, int *i)
 {
@@ -72,12 +35,13 @@ int bs_cli_trust_option(bs_cli_trust *t, int argc, char **argv, int *i)
 		t->check_convergence = 1;
 		return 1;
 	}
-	if ((r = opt_value("--ensemble", NULL, argc, argv, i, &v)) != 0)
-		return r < 0 || parse_int("--ensemble", v, 2, BS_ENSEMBLE_MAX_MEMBERS,
+	if ((r = bs_cli_opt_value("run", "--ensemble", argc, argv, i, &v)) != 0)
+		return r < 0 || bs_cli_parse_int("run", "--ensemble", v, 2, BS_ENSEMBLE_MAX_MEMBERS,
 					  &t->members) ? -1 : 1;
-	if ((r = opt_value("--jobs", "-j", argc, argv, i, &v)) != 0)
-		return r < 0 || parse_int("--jobs", v, 1, 1024, &t->jobs) ? -1 : 1;
-	if ((r = opt_value("--perturbation", NULL, argc, argv, i, &v)) != 0) {
+	if ((r = bs_cli_opt_value("run", "--jobs", argc, argv, i, &v)) != 0 ||
+	    (r = bs_cli_opt_value("run", "-j", argc, argv, i, &v)) != 0)
+		return r < 0 || bs_cli_parse_int("run", "--jobs", v, 1, 1024, &t->jobs) ? -1 : 1;
+	if ((r = bs_cli_opt_value("run", "--perturbation", argc, argv, i, &v)) != 0) {
 		if (r < 0)
 			return -1;
 		char *end;
@@ -287,12 +251,7 @@ static void json_solver(bs_json *j, const char *key, const bs_scenario *sc)
 static void json_stats(bs_json *j, const char *key, const bs_solver_stats *st)
 {
 	bs_json_object_begin(j, key);
-	bs_json_int(j, "steps", st->steps);
-	bs_json_int(j, "rejected", st->rejected);
-	bs_json_int(j, "evaluations", st->evaluations);
-	bs_json_int(j, "edges", st->edges);
-	bs_json_number(j, "step_min", st->step_min);
-	bs_json_number(j, "step_max", st->step_max);
+	bs_json_stats(j, st);
 	bs_json_object_end(j);
 }
 

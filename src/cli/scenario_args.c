@@ -6,29 +6,16 @@
 
 #include "bearingsim/params.h"
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "config/scenario_file.h"
 
-/* Value of an option given as "--name VALUE" or "--name=VALUE". */
+/* bs_cli_opt_value, moving *i past the value as this file's callers expect. */
 static int option_value(const char *name, int argc, char **argv, int *i, const char **value)
 {
-	const char *arg = argv[*i];
-	size_t len = strlen(name);
-	if (strncmp(arg, name, len) != 0)
-		return 0;
-	if (arg[len] == '=') {
-		*value = arg + len + 1;
+	int r = bs_cli_opt_value("", name, argc, argv, i, value);
+	if (r > 0)
 		(*i)++;
-		return 1;
-	}
-	if (arg[len] != '\0')
-		return 0;
-	if (*i + 1 >= argc) {
-		fprintf(stderr, "bearingsim: %s needs a value\n", name);
-		return -1;
-	}
-	*value = argv[*i + 1];
-	*i += 2;
-	return 1;
+	return r;
 }
 
 int bs_cli_scenario_option(bs_cli_scenario *cs, int argc, char **argv, int *i)

@@ -195,17 +195,12 @@ int bs_scenario_save_file(const bs_scenario *sc, const char *path, bs_error *err
 	fprintf(fp, "# bearingsim scenario (bearingsim params describes every key)\n");
 	size_t n;
 	const bs_param *p = bs_params(&n);
-	const char *group = NULL;
-	size_t glen = 0;
 	for (size_t i = 0; i < n; i++) {
-		const char *dot = strchr(p[i].key, '.');
-		size_t len = (size_t)(dot - p[i].key);
-		if (!group || len != glen || strncmp(group, p[i].key, len) != 0) {
-			if (group)
+		const char *dot = p[i].key + bs_param_group_length(&p[i]);
+		if (bs_param_starts_group(p, i)) {
+			if (i)
 				fprintf(fp, "};\n");
-			group = p[i].key;
-			glen = len;
-			fprintf(fp, "\n%.*s = {\n", (int)len, group);
+			fprintf(fp, "\n%.*s = {\n", (int)(dot - p[i].key), p[i].key);
 		}
 		char value[64], range[128];
 		if (p[i].type == BS_PARAM_CHOICE) {
@@ -220,7 +215,7 @@ int bs_scenario_save_file(const bs_scenario *sc, const char *path, bs_error *err
 		bs_param_format_range(&p[i], range, sizeof range);
 		fprintf(fp, "  %s = %s;  # %s; %s\n", dot + 1, value, p[i].help, range);
 	}
-	if (group)
+	if (n)
 		fprintf(fp, "};\n");
 	return bs_atomic_commit(&af, err);
 }

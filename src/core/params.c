@@ -130,6 +130,19 @@ const bs_param *bs_params(size_t *count)
 	return table;
 }
 
+size_t bs_param_group_length(const bs_param *p)
+{
+	const char *dot = strchr(p->key, '.');
+	return dot ? (size_t)(dot - p->key) : strlen(p->key);
+}
+
+int bs_param_starts_group(const bs_param *t, size_t i)
+{
+	size_t len = bs_param_group_length(&t[i]);
+	return i == 0 || bs_param_group_length(&t[i - 1]) != len ||
+	       strncmp(t[i - 1].key, t[i].key, len) != 0;
+}
+
 const bs_param *bs_param_find(const char *key)
 {
 	if (!key)

@@ -3,34 +3,7 @@
 # of bad input giving a message that names file, line, key and range, exit
 # status 2, and no partial file.
 set -u
-bin=${BS_BIN:-build/bearingsim}
-src=${BS_SRCDIR:-.}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-py=/usr/bin/python3
-pass=0
-fail=0
-
-ok() { pass=$((pass + 1)); echo "ok   $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; }
-
-# expect_error NAME STATUS FRAGMENT... -- ARGS...: run ARGS, check status and stderr.
-expect_error() {
-	name=$1 want=$2
-	shift 2
-	frags=""
-	while [ "$1" != "--" ]; do frags="$frags
-$1"; shift; done
-	shift
-	"$bin" "$@" > "$tmp/out" 2> "$tmp/err"
-	st=$?
-	if [ "$st" != "$want" ]; then bad "$name: exit $st, want $want: $(cat "$tmp/err")"; return; fi
-	echo "$frags" | while IFS= read -r f; do
-		[ -z "$f" ] && continue
-		grep -qF -- "$f" "$tmp/err" || { echo "missing '$f' in: $(cat "$tmp/err")"; exit 1; }
-	done || { bad "$name"; return; }
-	ok "$name"
-}
+. "$(dirname "$0")/lib/checks.sh"
 
 # JSON output with the keys the issue lists.
 if "$bin" run --json --set defect.shape=halfsine > "$tmp/run.json" &&
@@ -102,5 +75,4 @@ sed -n '/<!-- params:begin -->/,/<!-- params:end -->/p' "$src/README.md" | sed '
 if cmp -s "$tmp/params.md" "$tmp/readme.md"; then ok "README parameter table is current"
 else bad "README parameter table differs from 'bearingsim params --markdown'"; diff "$tmp/params.md" "$tmp/readme.md" | head; fi
 
-echo "cli: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+checks_done cli

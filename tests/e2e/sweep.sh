@@ -5,34 +5,7 @@
 # other studies, the sweep group of a scenario file, bad input (exit 2, no
 # file), Ctrl-C keeping finished rows (exit 130), and figures.
 set -u
-bin=${BS_BIN:-build/bearingsim}
-src=${BS_SRCDIR:-.}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-py=/usr/bin/python3
-pass=0
-fail=0
-
-ok() { pass=$((pass + 1)); echo "ok   $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; }
-
-# expect_error NAME STATUS FRAGMENT... -- ARGS...: run ARGS, check status and stderr.
-expect_error() {
-	name=$1 want=$2
-	shift 2
-	frags=""
-	while [ "$1" != "--" ]; do frags="$frags
-$1"; shift; done
-	shift
-	"$bin" "$@" > "$tmp/out" 2> "$tmp/err"
-	st=$?
-	if [ "$st" != "$want" ]; then bad "$name: exit $st, want $want: $(cat "$tmp/err")"; return; fi
-	echo "$frags" | while IFS= read -r f; do
-		[ -z "$f" ] && continue
-		grep -qF -- "$f" "$tmp/err" || { echo "missing '$f' in: $(cat "$tmp/err")"; exit 1; }
-	done || { bad "$name"; return; }
-	ok "$name"
-}
+. "$(dirname "$0")/lib/checks.sh"
 
 short="--set solver.duration_s=0.1 --set analysis.window_start_s=0.05"
 grid="--vary defect.length_mm=0.25:1:0.25 --vary defect.shape=rectangular,halfsine"
@@ -214,5 +187,4 @@ else
 	bad "figures: $(ls "$tmp/fig") $(cat "$tmp/err")"
 fi
 
-echo "$pass passed, $fail failed"
-[ "$fail" = 0 ]
+checks_done sweep

@@ -25,6 +25,15 @@ void bs_test_assert_rel(double actual, double expected, double rel, const char *
 void bs_test_assert_near(double actual, double expected, double abs, const char *what,
 			 const char *file, int line);
 
+/* Fail, showing the value, unless lo <= v <= hi. */
+#define CHECK_RANGE(v, lo, hi)                                                       \
+	do {                                                                         \
+		double v_ = (v);                                                     \
+		if (!(v_ >= (lo) && v_ <= (hi)))                                     \
+			fail_msg("%s = %.6g not in [%.6g, %.6g]", #v, v_, (double)(lo), \
+				 (double)(hi));                                      \
+	} while (0)
+
 /* The default scenario with each "key=value" of the NULL-terminated list applied. */
 void bs_test_scenario(bs_scenario *sc, ...);
 
