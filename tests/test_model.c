@@ -6,6 +6,7 @@
 #include "bs_test.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 /*
  * Static equilibrium of eq. (7) with the accelerations and velocities zero:

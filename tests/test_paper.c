@@ -7,6 +7,7 @@
 #include "bs_test.h"
 
 #include <math.h>
+#include <stdio.h>
 
 typedef struct published {
 	const char *shape;

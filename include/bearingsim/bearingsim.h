@@ -10,6 +10,7 @@
 #include "bearingsim/trace.h"
 #include "bearingsim/solver.h"
 #include "bearingsim/metrics.h"
+#include "bearingsim/poincare.h"
 #include "bearingsim/spectrum.h"
 #include "bearingsim/run.h"
 #include "bearingsim/metric_table.h"

@@ -13,6 +13,7 @@
 #include "bearingsim/solver.h"
 #include "bearingsim/spectrum.h"
 #include "bearingsim/metrics.h"
+#include "bearingsim/poincare.h"
 
 /* The readouts of one run, SI units. */
 typedef struct bs_metrics {
@@ -23,6 +24,7 @@ typedef struct bs_metrics {
 	double env_line;          /* envelope spectrum of ay at line_frequency, m/s^2 */
 	double env_peak;          /* largest envelope line in (0, 1000 Hz], m/s^2 */
 	double env_peak_frequency;/* where it is, Hz */
+	bs_response response;     /* periodic, settling or irregular (poincare.h) */
 } bs_metrics;
 
 typedef struct bs_result {

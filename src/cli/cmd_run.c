@@ -112,6 +112,8 @@ static void print_table(const bs_result *r, const bs_reference *ref,
 	for (size_t k = 0; k < n && k < 64; k++)
 		flags[k] = bs_cli_trust_flag(trust, k);
 	bs_report_metrics(stdout, r, ref, flags, utf8);
+	bs_report_response(stdout, &r->metrics.response);
+	bs_report_solver(stdout, r);
 	if (bs_result_warning_count(r))
 		fputc('\n', stdout);
 	bs_report_warnings(stdout, r);

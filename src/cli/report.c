@@ -96,6 +96,10 @@ void bs_report_metrics(FILE *fp, const bs_result *r, const bs_reference *ref,
 			fprintf(fp, "  (%s)", flags[i]);
 		fputc('\n', fp);
 	}
+}
+
+void bs_report_solver(FILE *fp, const bs_result *r)
+{
 	const bs_solver_stats *st = &r->stats;
 	fprintf(fp, "\nSolver   %ld steps", st->steps);
 	if (st->rejected)
@@ -103,6 +107,33 @@ void bs_report_metrics(FILE *fp, const bs_result *r, const bs_reference *ref,
 	if (st->edges)
 		fprintf(fp, ", %ld defect edges hit exactly", st->edges);
 	fprintf(fp, ", %ld evaluations, %.1f ms CPU\n", st->evaluations, r->cpu_seconds * 1e3);
+}
+
+void bs_report_response(FILE *fp, const bs_response *r)
+{
+	fprintf(fp, "\nResponse  ");
+	switch (r->cls) {
+	case BS_RESPONSE_PERIODIC:
+		fprintf(fp, "periodic (period-%d): Poincare sections %d ball pass%s apart "
+			"repeat to %.1e of the range\n", r->period, r->period,
+			r->period > 1 ? "es" : "", r->mismatch);
+		break;
+	case BS_RESPONSE_SETTLING:
+		fprintf(fp, "still settling towards period-%d: sections %d ball pass%s apart "
+			"differ by %.2g %% of the range (%.2g %% at the window's start), "
+			"about %.0f more passes at that rate\n", r->period, r->period,
+			r->period > 1 ? "es" : "", 100 * r->mismatch, 100 * r->initial_mismatch,
+			r->sections_to_settle);
+		break;
+	case BS_RESPONSE_IRREGULAR:
+		fprintf(fp, "irregular: sections 1 to %d ball passes apart neither repeat nor "
+			"converge (closest: %d apart, %.2g %% of the range): quasi-periodic or "
+			"chaotic\n", BS_POINCARE_MAX_PERIOD, r->period, 100 * r->mismatch);
+		break;
+	default:
+		fprintf(fp, "not classified: the window holds %d ball passes, 12 are needed\n",
+			r->sections);
+	}
 }
 
 static const char *const warn_paper =
@@ -121,6 +152,10 @@ static const char *const warn_bottom =
 	"depth is used as the drop";
 static const char *const warn_transient =
 	"the analysis window starts before 0.35 s: start-up transients may remain in it";
+static const char *const warn_settling =
+	"the response is still settling in the analysis window (see Response): peak-to-peak "
+	"values include a decaying transient; a later window (analysis.window_start_s, "
+	"solver.duration_s) shows the steady state";
 
 static int warnings(const bs_result *r, const char **out)
 {
@@ -138,6 +173,8 @@ static int warnings(const bs_result *r, const char **out)
 		out[n++] = warn_bottom;
 	if (sc->analysis.window_start < 0.35)
 		out[n++] = warn_transient;
+	if (r->metrics.response.cls == BS_RESPONSE_SETTLING)
+		out[n++] = warn_settling;
 	return n;
 }
 
@@ -254,6 +291,16 @@ void bs_json_result_body(bs_json *j, const bs_result *r)
 	bs_json_object_begin(j, "metrics");
 	for (size_t i = 0; i < n; i++)
 		bs_json_number(j, defs[i].key, defs[i].get(&r->metrics));
+	bs_json_object_end(j);
+
+	const bs_response *resp = &r->metrics.response;
+	bs_json_object_begin(j, "response");
+	bs_json_string(j, "class", bs_response_class_name(resp->cls));
+	bs_json_int(j, "period", resp->period);
+	bs_json_int(j, "sections", resp->sections);
+	bs_json_number(j, "mismatch", resp->mismatch);
+	bs_json_number(j, "initial_mismatch", resp->initial_mismatch);
+	bs_json_number(j, "sections_to_settle", resp->sections_to_settle);
 	bs_json_object_end(j);
 
 	bs_json_array_begin(j, "warnings");

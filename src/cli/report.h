@@ -29,6 +29,12 @@ void bs_report_derived(FILE *fp, const bs_scenario *sc, const bs_derived *d, int
 void bs_report_metrics(FILE *fp, const bs_result *r, const bs_reference *ref,
 		       const char *const *flags, int utf8);
 
+/* Steps, rejections, edges hit, evaluations and CPU time of a run. */
+void bs_report_solver(FILE *fp, const bs_result *r);
+
+/* One line: is the response periodic, settling or irregular (poincare.h). */
+void bs_report_response(FILE *fp, const bs_response *resp);
+
 /* Plain-language cautions about a result (non-converged scheme, bottoming). */
 void bs_report_warnings(FILE *fp, const bs_result *r);
 

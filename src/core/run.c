@@ -70,6 +70,7 @@ int bs_analyse(const bs_scenario *sc, const bs_derived *d, const bs_trace *tr,
 	if ((rc = bs_envelope_spectrum(ws, tr->ay, tr->fs, &eo, env, NULL, err)))
 		goto out;
 
+	bs_response_classify(tr, d->freq.bpfo, &m->response);
 	m->disp_line = bs_spectrum_line(disp, d->freq.vcf, &m->line_frequency);
 	m->env_line = bs_spectrum_line(env, d->freq.vcf, NULL);
 	for (size_t k = 1; k < env->n && (double)k * env->df <= sc->plot.max_frequency; k++) {

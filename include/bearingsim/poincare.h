@@ -1,0 +1,49 @@
+/*
+ * poincare.h - is the response in the analysis window periodic, still
+ * settling, or irregular?  (MODEL.md, "Transients".)
+ *
+ * The forcing repeats with the ball-pass period 1/ORDF (the ball set repeats
+ * every 2 pi / Z of cage rotation and the defect is fixed), so the state
+ * sampled at t = k / ORDF - a Poincare section - repeats after n sections
+ * for a period-n response, keeps drifting towards such a repetition while a
+ * transient dies out, and never repeats for quasi-periodic or chaotic motion.
+ */
+#ifndef BS_POINCARE_H
+#define BS_POINCARE_H
+
+#include "bearingsim/trace.h"
+
+typedef enum bs_response_class {
+	BS_RESPONSE_TOO_SHORT = 0, /* fewer sections than a verdict needs */
+	BS_RESPONSE_PERIODIC,      /* sections n apart agree: period-n */
+	BS_RESPONSE_SETTLING,      /* the mismatch is shrinking: a transient remains */
+	BS_RESPONSE_IRREGULAR      /* no repetition, no trend: quasi-periodic or chaotic */
+} bs_response_class;
+
+/* Sections apart that are tested for a repetition (period-1 .. period-8). */
+#define BS_POINCARE_MAX_PERIOD 8
+/* A repetition closer than this (relative to each channel's range) is exact. */
+#define BS_POINCARE_TOLERANCE 1e-4
+
+typedef struct bs_response {
+	int cls;             /* bs_response_class */
+	int period;          /* n of a period-n response; best candidate otherwise */
+	int sections;        /* section points in the window */
+	double mismatch;     /* relative distance of sections `period` apart, last ones */
+	double initial_mismatch; /* the same at the start of the window */
+	double sections_to_settle; /* SETTLING: ball passes left at the observed rate */
+} bs_response;
+
+/*
+ * Classify the response of trace tr under forcing of frequency forcing_hz
+ * (the ORDF/VCF).  The state at each section instant is interpolated from
+ * the samples with cubic Hermite polynomials (positions with velocities,
+ * velocities with accelerations).  Never fails; a window shorter than 12
+ * sections gives BS_RESPONSE_TOO_SHORT.
+ */
+void bs_response_classify(const bs_trace *tr, double forcing_hz, bs_response *out);
+
+/* "periodic", "settling", "irregular", "too-short". */
+const char *bs_response_class_name(int cls);
+
+#endif /* BS_POINCARE_H */
