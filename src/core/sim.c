@@ -52,6 +52,7 @@ bs_sim *bs_sim_new(const bs_scenario *sc, const bs_derived *d, bs_error *err)
 		return NULL;
 	}
 	sim->sample_tol = 1e-9 * fmin(sim->h, 1 / fs);
+	sim->sample_dt = 1 / fs;
 
 	if (sc->solver.method == BS_METHOD_DP54 && bs_dp54_init(sim, err)) {
 		bs_sim_free(sim);
@@ -97,7 +98,8 @@ static void sample_step(bs_sim *sim)
 {
 	const bs_step *st = &sim->last;
 	while (sim->k < sim->tr.n) {
-		double ts = bs_trace_time(&sim->tr, sim->k);
+		/* k / fs as a multiplication: the tolerance absorbs the rounding. */
+		double ts = sim->tr.t0 + (double)sim->k * sim->sample_dt;
 		if (ts > st->t1 + sim->sample_tol)
 			break;
 		double s[4], f[4];

@@ -43,6 +43,7 @@ struct bs_sim {
 	bs_trace tr;
 	size_t k;             /* next trace sample to fill */
 	double sample_tol;    /* s: a sample this close to a step end is that end */
+	double sample_dt;     /* s, 1 / sample rate */
 	int trace_taken;
 	bs_solver_stats stats;
 
