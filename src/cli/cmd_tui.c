@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 
 #include <locale.h>
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -80,7 +81,7 @@ int bs_cmd_tui(int argc, char **argv)
 	if (batch) {
 		FILE *fp = strcmp(batch, "-") == 0 ? stdin : fopen(batch, "r");
 		if (!fp) {
-			perror(batch);
+			fprintf(stderr, "bearingsim tui: --batch %s: %s\n", batch, strerror(errno));
 			tui_state_done(&st);
 			return BS_EXIT_USAGE;
 		}
