@@ -72,7 +72,6 @@ static void usage(FILE *fp)
 	      "  -h, --help           this text\n", fp);
 }
 
-
 static int parse(sweep_opts *o, int argc, char **argv)
 {
 	for (int i = 1; i < argc;) {

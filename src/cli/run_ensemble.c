@@ -26,7 +26,6 @@ void bs_cli_trust_init(bs_cli_trust *t)
 	t->perturbation = BS_ENSEMBLE_DEFAULT_PERTURBATION;
 }
 
-
 int bs_cli_trust_option(bs_cli_trust *t, int argc, char **argv, int *i)
 {
 	const char *a = argv[*i], *v;

@@ -195,29 +195,24 @@ int bs_figure_write_compare(const bs_result *const *runs, const char *const *lab
 	return render(runs, labels, n, kind, 1, path, o, err);
 }
 
-/* Split "png,pdf" into format names; returns count or -1 naming the bad one. */
-static int parse_formats(const char *text, char fmts[][16], int max, bs_error *err)
+int bs_figure_parse_formats(const char *text, char fmts[][8], int max, bs_error *err)
 {
 	int n = 0;
 	const char *p = text && *text ? text : "png";
 	while (*p) {
 		size_t len = strcspn(p, ",");
-		char name[16];
-		snprintf(name, sizeof name, "%.*s", (int)(len < 15 ? len : 15), p);
 		char probe[24];
-		snprintf(probe, sizeof probe, "x.%s", name);
-		if (len == 0 || len > 4 || bs_format_from_path(probe) < 0)
+		snprintf(probe, sizeof probe, "x.%.*s", (int)(len < 8 ? len : 8), p);
+		int fmt = len && len < 5 ? bs_format_from_path(probe) : -1;
+		if (fmt < 0)
 			return bs_error_set(err, BS_ERR_INVALID, "format",
 					    "unknown figure format \"%.*s\" (expected png, pdf or svg)",
 					    (int)len, p), -1;
 		int dup = 0;
 		for (int i = 0; i < n; i++)
-			dup |= !strcasecmp(fmts[i], name);
-		if (!dup && n < max) {
-			for (char *c = name; *c; c++)
-				*c = (char)(*c >= 'A' && *c <= 'Z' ? *c - 'A' + 'a' : *c);
-			snprintf(fmts[n++], 16, "%s", name);
-		}
+			dup |= !strcmp(fmts[i], bs_format_ext(fmt));
+		if (!dup && n < max)
+			snprintf(fmts[n++], 8, "%s", bs_format_ext(fmt));
 		p += len;
 		if (*p == ',')
 			p++;
@@ -229,8 +224,8 @@ int bs_figures_write_run(const bs_result *r, const char *dir, const char *stem,
 			 const bs_figure_opts *o, char *written, size_t written_size,
 			 bs_error *err)
 {
-	char fmts[3][16];
-	int nf = parse_formats(o ? o->formats : NULL, fmts, 3, err);
+	char fmts[3][8];
+	int nf = bs_figure_parse_formats(o ? o->formats : NULL, fmts, 3, err);
 	if (nf < 0)
 		return err ? err->status : BS_ERR_INVALID;
 	if (written && written_size)

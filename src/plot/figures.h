@@ -93,4 +93,11 @@ int bs_figure_parse_size(const char *text, double *width_mm, double *height_mm);
  */
 int bs_figure_parse_markers(const char *text, unsigned *flags);
 
+/*
+ * Split a format list ("png,pdf"; NULL or "" means "png") into at most max
+ * distinct lower-case extensions.  Returns their count, or -1 with err
+ * naming the unknown format (BS_ERR_INVALID).
+ */
+int bs_figure_parse_formats(const char *text, char fmts[][8], int max, bs_error *err);
+
 #endif /* BS_FIGURES_H */

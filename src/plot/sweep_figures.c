@@ -433,32 +433,6 @@ static int stack_figure(const layout *L, size_t c, const char *path, const bs_fi
 	return bs_fig_end(&f, err);
 }
 
-/* Split "png,pdf" into extensions; returns the count or -1 with err set. */
-static int parse_formats(const char *text, char fmts[][8], int max, bs_error *err)
-{
-	int n = 0;
-	const char *p = text && *text ? text : "png";
-	while (*p) {
-		size_t len = strcspn(p, ",");
-		char probe[24];
-		snprintf(probe, sizeof probe, "x.%.*s", (int)(len < 8 ? len : 8), p);
-		int fmt = len && len < 5 ? bs_format_from_path(probe) : -1;
-		if (fmt < 0)
-			return bs_error_set(err, BS_ERR_INVALID, "format",
-					    "unknown figure format \"%.*s\" (expected png, pdf or svg)",
-					    (int)len, p), -1;
-		int dup = 0;
-		for (int i = 0; i < n; i++)
-			dup |= !strcmp(fmts[i], bs_format_ext(fmt));
-		if (!dup && n < max)
-			snprintf(fmts[n++], 8, "%s", bs_format_ext(fmt));
-		p += len;
-		if (*p == ',')
-			p++;
-	}
-	return n;
-}
-
 static void note(char *written, size_t size, size_t *used, const char *line)
 {
 	if (written && *used < size) {
@@ -476,7 +450,7 @@ int bs_sweep_figures_write(const char *dir, const bs_sweep_grid *g, const bs_sce
 	size_t used = 0;
 	if (written && written_size)
 		written[0] = '\0';
-	int nf = parse_formats(o ? o->formats : NULL, fmts, 3, err);
+	int nf = bs_figure_parse_formats(o ? o->formats : NULL, fmts, 3, err);
 	if (nf < 0)
 		return err ? (int)err->status : BS_ERR_INVALID;
 	layout L;
