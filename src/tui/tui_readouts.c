@@ -76,7 +76,7 @@ void tui_readouts_caveats(const tui_state *st, bs_caveats *out)
 		memset(out, 0, sizeof *out);
 		return;
 	}
-	int with_ens = st->have_ens && tui_scenario_equal(&st->ens_sc, &r->scenario);
+	int with_ens = st->have_ens && tui_scenario_equal(&st->ens_sc, &st->current_sc);
 	bs_caveats_build(out, r, with_ens ? &st->ens_verdict : NULL, NULL);
 }
 

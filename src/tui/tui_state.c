@@ -118,7 +118,7 @@ int tui_state_fresh(const tui_state *st)
 void tui_state_set_scenario(tui_state *st, const bs_scenario *sc)
 {
 	st->sc = *sc;
-	st->stale = !st->current || !tui_scenario_equal(&st->current->scenario, sc);
+	st->stale = !st->current || !tui_scenario_equal(&st->current_sc, sc);
 	if (!st->stale)
 		return;
 	if (st->autorun)
@@ -179,17 +179,20 @@ int tui_state_teach_missing(const tui_state *st)
 	return -1;
 }
 
-/* Remember the readouts of r if it is one of the teaching slots of its scenario. */
-static void teach_store(tui_state *st, const bs_result *r)
+/*
+ * Remember the readouts of r if it is one of the teaching slots of asked,
+ * the scenario it was run for (r's own states auto values resolved).
+ */
+static void teach_store(tui_state *st, const bs_scenario *asked, const bs_result *r)
 {
 	for (int slot = 0; slot < TUI_TEACH_SLOTS; slot++) {
 		bs_scenario want;
-		tui_teach_slot_scenario(&r->scenario, slot, &want);
-		if (tui_scenario_equal(&want, &r->scenario)) {
+		tui_teach_slot_scenario(asked, slot, &want);
+		if (tui_scenario_equal(&want, asked)) {
 			st->teach_have[slot] = 1;
 			st->teach_metrics[slot] = r->metrics;
 			st->teach_caveats[slot] = r->caveats;
-			st->teach_sc[slot] = r->scenario;
+			st->teach_sc[slot] = *asked;
 			return;
 		}
 	}
@@ -245,13 +248,14 @@ unsigned tui_state_take_result(tui_state *st, tui_job_result *job)
 	}
 	bs_result *r = job->result;
 	job->result = NULL;
-	teach_store(st, r);
+	teach_store(st, &job->scenario, r);
 	if (st->teach)
 		dirty |= TUI_DIRTY_FORM | TUI_DIRTY_HELPLINE;
-	if (mine || tui_scenario_equal(&r->scenario, &st->sc)) {
+	if (mine || tui_scenario_equal(&job->scenario, &st->sc)) {
 		drop_current(st);
 		st->current = r;
-		st->stale = !tui_scenario_equal(&r->scenario, &st->sc);
+		st->current_sc = job->scenario;
+		st->stale = !tui_scenario_equal(&job->scenario, &st->sc);
 		st->last_wall = job->wall_seconds;
 		if (mine) {
 			if (st->ascii_hint) /* said once, beside the first result */

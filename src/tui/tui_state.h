@@ -120,6 +120,8 @@ typedef struct tui_state {
 	double ens_worst_spread;
 
 	bs_result *current;       /* last run of sc (or of an earlier sc); owned */
+	bs_scenario current_sc;   /* the scenario current was asked for: its
+				   * result states auto values resolved */
 	int stale;                /* 1 when sc changed since current was run */
 	int have_baseline;        /* 1 once a run was pinned */
 	bs_metrics baseline;      /* readouts of the pinned run */

@@ -89,6 +89,12 @@ then ok "run --ensemble 4 --json: ensemble.runs has 4 entries"; else bad "ensemb
 if "$bin" run --json --set analysis.window_start_s=auto --set solver.duration_s=1.2 > "$tmp/a.json" &&
    $py -c 'import json,sys; r=json.load(open(sys.argv[1])); w=r["window"]; assert w["auto"] and 0.75 < w["start"] < 0.85, w; assert [c["code"] for c in r["caveats"]]==["periodic"]; assert r["scenario"]["analysis"]["window_start_s"] > 0.75' "$tmp/a.json"
 then ok "window_start_s=auto analyses the settled part"; else bad "auto window"; fi
+# The workbench compares a result with the scenario it was asked for, not
+# with the result's resolved auto values: neither stale nor rerun forever.
+batch "set analysis.window_start_s=auto" "set solver.duration_s=0.5" "key r" "wait 30" \
+	"print status" > "$tmp/auto.batch"
+if grep -q "run done" "$tmp/auto.batch" && ! grep -q "settings changed" "$tmp/auto.batch"
+then ok "tui: an auto window's result is current"; else bad "tui auto window"; cat "$tmp/auto.batch"; fi
 "$bin" info --set analysis.window_start_s=auto | grep -q "^Window   auto" && ok "info shows the auto window" ||
 	bad "info auto window"
 
