@@ -150,7 +150,7 @@ static void test_lands_on_edges(void **state)
 	bs_sim *sim = make(&sc);
 	bs_error err;
 	long expected = 0;
-	for (double t = bs_model_next_edge(&sim->bearing.m, 0, 1e-15); t <= sc.solver.duration;
+	for (double t = bs_model_next_edge(&sim->bearing.m, 0, 1e-15); t <= bs_scenario_duration(&sc);
 	     t = bs_model_next_edge(&sim->bearing.m, t, 1e-15))
 		expected++;
 	while (!bs_sim_done(sim)) {

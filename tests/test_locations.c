@@ -177,17 +177,43 @@ static double ratio_at(const bs_spectrum *e, double f)
 }
 
 /*
- * The paper's bearing with the analysis window lengthened to 0.7-2.1 s:
- * its response carries many incommensurate lines (VCF, shaft, BPFI and
- * their combinations) whose leakage forms the floor at the paper's 0.35 s
- * window, where the ratios are about 4 (BPFI) and 4 (sidebands).
+ * The paper's bearing with only the location changed: solver.duration_s =
+ * auto then keeps a 1.8 s window (scenario.h).  At the paper's 0.35 s the
+ * response's many incommensurate lines (VCF, shaft, BPFI and their
+ * combinations) are not resolved and form the floor: the ratios there are
+ * about 4 (BPFI) and 4 (sidebands).
  */
 static void run_long(const char *location, bs_result *r)
 {
 	bs_scenario sc;
-	bs_test_scenario(&sc, location, "solver.duration_s=2.1", "analysis.window_start_s=0.7",
-			 NULL);
+	bs_test_scenario(&sc, location, NULL);
 	bs_test_run(&sc, r);
+	assert_rel(r->scenario.solver.duration, 0.35 + BS_MODULATED_WINDOW_S, 1e-12);
+}
+
+/* auto is the paper's span for the outer race and follows the window elsewhere. */
+static void auto_span(void **state)
+{
+	(void)state;
+	bs_scenario sc;
+	bs_test_scenario(&sc, NULL);
+	assert_true(bs_scenario_duration_auto(&sc));
+	assert_rel(bs_scenario_duration(&sc), BS_PAPER_SPAN_S, 0);
+	bs_test_scenario(&sc, "defect.shape=none", "defect.location=ball", NULL);
+	assert_rel(bs_scenario_duration(&sc), BS_PAPER_SPAN_S, 0);
+	bs_test_scenario(&sc, "defect.location=inner", "analysis.window_start_s=1", NULL);
+	assert_rel(bs_scenario_duration(&sc), 1 + BS_MODULATED_WINDOW_S, 1e-12);
+	bs_test_scenario(&sc, "defect.location=ball", "analysis.window_start_s=auto", NULL);
+	assert_rel(bs_scenario_duration(&sc), 0.35 + BS_MODULATED_WINDOW_S, 1e-12);
+	bs_test_scenario(&sc, "defect.location=inner", "solver.duration_s=0.5", NULL);
+	assert_false(bs_scenario_duration_auto(&sc));
+	assert_rel(bs_scenario_duration(&sc), 0.5, 0);
+	/* a second defect off the outer race lengthens the span too */
+	bs_test_scenario(&sc, NULL);
+	sc.n_more_defects = 1;
+	sc.more_defects[0] = sc.defect;
+	sc.more_defects[0].location = BS_LOCATION_INNER;
+	assert_rel(bs_scenario_duration(&sc), 0.35 + BS_MODULATED_WINDOW_S, 1e-12);
 }
 
 static void inner_race_envelope(void **state)
@@ -247,6 +273,7 @@ int main(void)
 		cmocka_unit_test(inner_defect_turns_with_the_shaft),
 		cmocka_unit_test(ball_defect_meets_both_races),
 		cmocka_unit_test(edges_of_every_location),
+		cmocka_unit_test(auto_span),
 		cmocka_unit_test(inner_race_envelope),
 		cmocka_unit_test(ball_envelope),
 		cmocka_unit_test(bad_ball_defects),

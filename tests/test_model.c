@@ -60,7 +60,7 @@ static void slow_damped_bearing_settles_on_static_equilibrium(void **state)
 	assert_true(bs_sim_done(sim));
 	double s[4], eq[2];
 	bs_sim_state(sim, s);
-	newton_equilibrium(&sc, d.stiffness, d.omega_cage * sc.solver.duration, eq);
+	newton_equilibrium(&sc, d.stiffness, d.omega_cage * bs_scenario_duration(&sc), eq);
 	assert_rel(s[1], eq[1], 1e-7);
 	assert_rel(s[0], eq[0], 1e-5); /* x drifts with the balls: a small lag */
 	assert_true(s[1] < -sc.bearing.clearance);

@@ -41,7 +41,8 @@ static void table_is_well_formed(void **state)
 		assert_null(strchr(dot + 1, '.'));
 		assert_true(p[i].help && strlen(p[i].help) > 10);
 		assert_true(p[i].offset < sizeof(bs_scenario));
-		assert_true(p[i].min <= p[i].def || (p[i].flags & BS_PARAM_ZERO_AUTO));
+		assert_true(p[i].min <= p[i].def || (p[i].flags & BS_PARAM_ZERO_AUTO) ||
+			    ((p[i].flags & BS_PARAM_AUTO_WORD) && p[i].def == BS_PARAM_AUTO_VALUE));
 		assert_true(p[i].def <= p[i].max);
 		assert_true(p[i].scale > 0);
 		assert_true(p[i].step > 0);
@@ -161,7 +162,8 @@ static void window_start_auto(void **state)
 	assert_true(bs_scenario_record_start(&sc) == 0);
 	assert_int_equal(bs_scenario_validate(&sc, &err), BS_OK);
 	/* The word is the row's alone; other negatives stay out of range. */
-	assert_int_equal(bs_param_assign(&sc, "solver.duration_s=auto", &err), BS_ERR_PARSE);
+	assert_int_equal(bs_param_assign(&sc, "solver.step_s=auto", &err), BS_ERR_PARSE);
+	assert_int_equal(bs_param_assign(&sc, "solver.duration_s=-1.5", &err), BS_ERR_RANGE);
 	assert_int_equal(bs_param_assign(&sc, "analysis.window_start_s=-2", &err), BS_ERR_RANGE);
 	assert_int_equal(bs_param_assign(&sc, "analysis.window_start_s=0.4", &err), BS_OK);
 	assert_false(bs_param_is_auto(&sc, p));

@@ -65,7 +65,7 @@ static void sim_new_validates_the_scenario(void **state)
 	assert_null(bs_sim_new(&bad, &d, &err));
 	assert_string_equal(err.key, "solver.step_s");
 	bad = sc;
-	bad.analysis.window_start = 2 * sc.solver.duration;
+	bad.analysis.window_start = 2 * bs_scenario_duration(&sc);
 	assert_null(bs_sim_new(&bad, &d, &err));
 	assert_true(err.msg[0] != '\0');
 	bs_sim *sim = bs_sim_new(&sc, &d, &err);

@@ -55,7 +55,7 @@ static void aligned_steps_land_on_every_edge(void **state)
 	bs_result r;
 	bs_test_scenario(&sc, "defect.shape=rectangular", "solver.method=rk4-aligned", NULL);
 	bs_test_run(&sc, &r);
-	double expect = 2 * r.derived.freq.bpfo * sc.solver.duration; /* entries + exits */
+	double expect = 2 * r.derived.freq.bpfo * bs_scenario_duration(&sc); /* entries + exits */
 	assert_true(fabs((double)r.stats.edges - expect) <= 1);
 	assert_true(r.stats.steps >= 70000 + r.stats.edges - 2);
 	assert_int_equal(r.trace.n, 35000);

@@ -242,6 +242,23 @@ int bs_scenario_window_auto(const bs_scenario *sc);
  * (the whole span is recorded and the window chosen from it). */
 double bs_scenario_record_start(const bs_scenario *sc);
 
+/*
+ * solver.duration_s = auto (stored as BS_PARAM_AUTO_VALUE) resolves to the
+ * paper's 0.7 s when every defect is on the outer race (or there is none).
+ * An inner-race defect is modulated by the shaft and a ball defect by the
+ * cage: their lines stand among many combination lines (m BPFI + k 1x,
+ * m 2xBSF + k FTF) that a 0.35 s window (2.9 Hz bins) cannot resolve, so
+ * auto then keeps a window of BS_MODULATED_WINDOW_S after the window start.
+ */
+#define BS_PAPER_SPAN_S 0.7
+#define BS_MODULATED_WINDOW_S 1.8
+
+/* The simulated span, s, with auto resolved as above. */
+double bs_scenario_duration(const bs_scenario *sc);
+
+/* 1 when solver.duration_s is auto. */
+int bs_scenario_duration_auto(const bs_scenario *sc);
+
 /* Effective sample rate of the analysis trace, Hz (resolves the 0 = auto). */
 double bs_scenario_sample_rate(const bs_scenario *sc);
 

@@ -122,7 +122,10 @@ static const bs_param table[] = {
 	D("solver.step_s", "s", solver.step, 1,
 	  1e-5, 1e-8, 1e-3, 2, BS_PARAM_LOG_STEP, "Fixed step (rk4, rk4-aligned); largest step (dp54)"),
 	D("solver.duration_s", "s", solver.duration, 1,
-	  0.7, 0.001, 100, 0.1, 0, "Simulated span from t = 0"),
+	  BS_PARAM_AUTO_VALUE, 0.001, 100, 0.1, BS_PARAM_AUTO_WORD,
+	  "Simulated span from t = 0; auto = 0.7 s (the paper's) for outer-race defects, "
+	  "the window start + 1.8 s for inner-race and ball defects, whose shaft- and "
+	  "cage-modulated lines stand out of their combination lines only in bins under 0.6 Hz"),
 	D("solver.rtol", "", solver.rtol, 1,
 	  1e-13, 1e-14, 1e-2, 10, BS_PARAM_LOG_STEP,
 	  "Relative tolerance (dp54); 1e-13 converges the paper's cases to 0.01 %"),

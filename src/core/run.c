@@ -172,7 +172,7 @@ out:
  */
 static void choose_window(const bs_scenario *sc, const bs_derived *d, bs_trace *tr)
 {
-	double f = bs_response_forcing_hz(sc, d), span = sc->solver.duration;
+	double f = bs_response_forcing_hz(sc, d), span = bs_scenario_duration(sc);
 	double from = bs_response_settled_from(tr, f, span / 2, NULL);
 	if (!isfinite(from))
 		from = span / 2;
@@ -212,6 +212,8 @@ int bs_run(const bs_scenario *sc, const bs_run_hooks *hooks, bs_result *out, bs_
 	if ((rc = bs_scenario_validate(sc, err)))
 		return rc;
 	out->scenario = *sc;
+	/* The result states the span it simulated (auto resolved, scenario.h). */
+	out->scenario.solver.duration = bs_scenario_duration(sc);
 	if ((rc = bs_derive(sc, &out->derived, err)))
 		return rc;
 
@@ -221,7 +223,7 @@ int bs_run(const bs_scenario *sc, const bs_run_hooks *hooks, bs_result *out, bs_
 	bs_sim *sim = bs_sim_new(&rec, &out->derived, err);
 	if (!sim)
 		return err ? (int)err->status : BS_ERR_NOMEM;
-	double chunk = sc->solver.duration / BS_RUN_CHUNKS;
+	double chunk = bs_scenario_duration(sc) / BS_RUN_CHUNKS;
 	while (!bs_sim_done(sim)) {
 		if (hooks && hooks->cancel && atomic_load(hooks->cancel)) {
 			rc = bs_error_set(err, BS_ERR_CANCELLED, "", "the run was cancelled");

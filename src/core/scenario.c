@@ -38,9 +38,35 @@ double bs_scenario_record_start(const bs_scenario *sc)
 	return bs_scenario_window_auto(sc) ? 0 : sc->analysis.window_start;
 }
 
+int bs_scenario_duration_auto(const bs_scenario *sc)
+{
+	return sc->solver.duration == BS_PARAM_AUTO_VALUE;
+}
+
+/* 1 when a defect of the scenario is on the inner race or a ball. */
+static int has_modulated_defect(const bs_scenario *sc)
+{
+	int any = sc->defect.shape != BS_DEFECT_NONE && sc->defect.location != BS_LOCATION_OUTER;
+	for (int k = 0; k < sc->n_more_defects && k < BS_MAX_DEFECTS - 1; k++)
+		any |= sc->more_defects[k].shape != BS_DEFECT_NONE &&
+		       sc->more_defects[k].location != BS_LOCATION_OUTER;
+	return any;
+}
+
+double bs_scenario_duration(const bs_scenario *sc)
+{
+	if (!bs_scenario_duration_auto(sc))
+		return sc->solver.duration;
+	if (!has_modulated_defect(sc))
+		return BS_PAPER_SPAN_S;
+	/* The window as the user placed it; auto windows start at the paper's 0.35 s. */
+	double start = bs_scenario_window_auto(sc) ? BS_PAPER_SPAN_S / 2 : sc->analysis.window_start;
+	return fmax(BS_PAPER_SPAN_S, start + BS_MODULATED_WINDOW_S);
+}
+
 size_t bs_scenario_window_samples(const bs_scenario *sc)
 {
-	double n = (sc->solver.duration - bs_scenario_record_start(sc)) *
+	double n = (bs_scenario_duration(sc) - bs_scenario_record_start(sc)) *
 		   bs_scenario_sample_rate(sc);
 	return n > 0 ? (size_t)llround(n) : 0;
 }
@@ -148,16 +174,16 @@ int bs_scenario_validate(const bs_scenario *sc, bs_error *err)
 
 	const bs_solver *s = &sc->solver;
 	const bs_analysis *a = &sc->analysis;
-	double t0 = bs_scenario_record_start(sc);
-	if (t0 >= s->duration)
+	double t0 = bs_scenario_record_start(sc), span = bs_scenario_duration(sc);
+	if (t0 >= span)
 		return bs_error_set(err, BS_ERR_INVALID, "analysis.window_start_s",
 				    "analysis.window_start_s = %s must be before solver.duration_s = %s",
-				    bs_num(a->window_start).s, bs_num(s->duration).s);
-	if (s->step > (s->duration - t0) / 16)
+				    bs_num(a->window_start).s, bs_num(span).s);
+	if (s->step > (span - t0) / 16)
 		return bs_error_set(err, BS_ERR_INVALID, "solver.step_s",
 				    "solver.step_s = %s is too coarse for an analysis window of %s s "
-				    "(at most %s)", bs_num(s->step).s, bs_num(s->duration - t0).s,
-				    bs_num((s->duration - t0) / 16).s);
+				    "(at most %s)", bs_num(s->step).s, bs_num(span - t0).s,
+				    bs_num((span - t0) / 16).s);
 
 	double fs = bs_scenario_sample_rate(sc);
 	size_t n = bs_scenario_window_samples(sc);

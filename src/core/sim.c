@@ -60,7 +60,7 @@ bs_sim *bs_sim_new(const bs_scenario *sc, const bs_derived *d, bs_error *err)
 			atol);
 	bs_stepper_opts opts = {
 		.h = sc->solver.step,
-		.t_end = sc->solver.duration,
+		.t_end = bs_scenario_duration(sc),
 		.rtol = sc->solver.rtol,
 		.atol = atol,
 	};

@@ -174,7 +174,7 @@ static int make_slip(bs_bearing_system *bs, const bs_scenario *sc, const bs_deri
 {
 	bs_slip_schedule *sl = &bs->slip;
 	sl->seg = 1 / d->freq.bpfo;
-	sl->n = (size_t)ceil(sc->solver.duration / sl->seg) + 2;
+	sl->n = (size_t)ceil(bs_scenario_duration(sc) / sl->seg) + 2;
 	sl->omega = malloc(2 * sl->n * sizeof *sl->omega);
 	if (!sl->omega)
 		return bs_error_set(err, BS_ERR_NOMEM, "slip.jitter_pct",

@@ -40,13 +40,13 @@ void bs_report_scenario(FILE *fp, const bs_scenario *sc, int utf8)
 	fprintf(fp, "Solver   %s, step %g s", bs_method_name(sc->solver.method), sc->solver.step);
 	if (sc->solver.method == BS_METHOD_DP54)
 		fprintf(fp, " (max), rtol %g", sc->solver.rtol);
-	fprintf(fp, ", span 0 to %g s\n", sc->solver.duration);
+	fprintf(fp, ", span 0 to %g s\n", bs_scenario_duration(sc));
 	if (bs_scenario_window_auto(sc))
 		fprintf(fp, "Window   auto: the last whole ball passes after the response settles, "
-			"within 0 to %g s at %g kHz\n", sc->solver.duration, fs / 1e3);
+			"within 0 to %g s at %g kHz\n", bs_scenario_duration(sc), fs / 1e3);
 	else
 		fprintf(fp, "Window   %g to %g s at %g kHz: %zu samples, %.4g Hz resolution\n",
-			sc->analysis.window_start, sc->solver.duration, fs / 1e3, n,
+			sc->analysis.window_start, bs_scenario_duration(sc), fs / 1e3, n,
 			fs / (double)n);
 }
 
@@ -54,9 +54,9 @@ int bs_report_window(const bs_scenario *sc, char *buf, size_t size)
 {
 	if (bs_scenario_window_auto(sc))
 		return snprintf(buf, size, "window auto (settled part) of 0 to %g s",
-				sc->solver.duration);
+				bs_scenario_duration(sc));
 	return snprintf(buf, size, "window %g to %g s", sc->analysis.window_start,
-			sc->solver.duration);
+			bs_scenario_duration(sc));
 }
 
 void bs_report_derived(FILE *fp, const bs_scenario *sc, const bs_derived *d, int utf8)

@@ -94,7 +94,7 @@ void bs_report_readouts(const bs_result *r, char *buf, size_t size)
 	bs_fig_number(m->env_line, g, sizeof g);
 	char win0[32], win1[32], method[128], line[96];
 	bs_fig_number(r->trace.t0, win0, sizeof win0);
-	bs_fig_number(sc->solver.duration, win1, sizeof win1);
+	bs_fig_number(bs_scenario_duration(sc), win1, sizeof win1);
 	method_text(sc, method, sizeof method);
 	/* No peak near the fault frequency: its level there bounds any line (spectrum.h). */
 	if (isfinite(m->line_frequency))
