@@ -112,20 +112,6 @@ void bs_caveats_flags(const bs_caveats *c, int *flags)
 		flags[c->item[i].code] = 1;
 }
 
-double bs_contact_fraction(const bs_scenario *sc, const bs_derived *d, const bs_trace *tr)
-{
-	if (tr->n == 0)
-		return 0;
-	bs_model m;
-	bs_model_init(&m, sc, d);
-	size_t touching = 0;
-	for (size_t k = 0; k < tr->n; k++) {
-		double s[4] = { tr->x[k], tr->y[k], tr->vx[k], tr->vy[k] }, ds[4];
-		touching += bs_model_eval(&m, bs_trace_time(tr, k), s, ds) > 0;
-	}
-	return (double)touching / (double)tr->n;
-}
-
 /* Append a caveat with a printf message (NULL if the list were full). */
 static bs_caveat *add(bs_caveats *c, int code, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
