@@ -133,6 +133,26 @@ static void cache_round_trip(void **state)
 	rmdir(cache_root);
 }
 
+/* After an import, only a length the wisdom lacks counts as growth. */
+static void growth_is_a_length_planned_afresh(void **state)
+{
+	(void)state;
+	static double amp[N / 2 + 1];
+	spectrum_of_test_signal(amp); /* N is now known to this process */
+	char *text = bs_fft_wisdom_export();
+	assert_non_null(text);
+	assert_int_equal(bs_fft_wisdom_import(text), 1);
+	free(text);
+	assert_int_equal(bs_fft_wisdom_grew(), 0);
+	spectrum_of_test_signal(amp); /* from wisdom */
+	assert_int_equal(bs_fft_wisdom_grew(), 0);
+	bs_error err;
+	bs_fft_ws *ws = bs_fft_ws_new(N + 14, &err); /* a length never planned here */
+	assert_non_null(ws);
+	bs_fft_ws_free(ws);
+	assert_int_equal(bs_fft_wisdom_grew(), 1);
+}
+
 /* A cache that cannot be written (its folder is a file) is skipped quietly. */
 static void unwritable_cache_is_skipped(void **state)
 {
@@ -158,6 +178,7 @@ int main(void)
 		cmocka_unit_test(wisdom_gives_the_same_bits),
 		cmocka_unit_test(cache_follows_the_xdg_rules),
 		cmocka_unit_test(cache_round_trip),
+		cmocka_unit_test(growth_is_a_length_planned_afresh),
 		cmocka_unit_test(unwritable_cache_is_skipped),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -105,6 +105,15 @@ int bs_fft_wisdom_import(const char *text);
 char *bs_fft_wisdom_export(void);
 
 /*
+ * 1 when the core planned a transform that the wisdom did not hold since
+ * the last successful bs_fft_wisdom_import (or since the process started),
+ * so that an export could hold more; 0 when every plan came from wisdom
+ * and exporting it again (which hashes it all, a third of a millisecond)
+ * would give back what was imported.
+ */
+int bs_fft_wisdom_grew(void);
+
+/*
  * Amplitude spectrum of x[0..n-1] (n = workspace length) sampled at fs (Hz).
  * scaling: bs_spectrum_scaling (single-sided 2|X|/n, or the paper's |X|/n).
  * out is (re)initialised to n/2+1 bins.  Returns BS_OK or BS_ERR_NOMEM.

@@ -130,11 +130,10 @@ bs_kurtogram_acc *bs_kurtogram_acc_new(size_t n, double fs, int levels, bs_error
 	}
 	int planned = 1;
 	bs_fft_planner_lock();
-	acc->r2c = fftw_plan_dft_r2c_1d((int)n, acc->real, acc->half, FFTW_ESTIMATE);
+	acc->r2c = bs_fft_plan_r2c((int)n, acc->real, acc->half);
 	planned = acc->r2c != NULL;
 	for (int r = 0; r < acc->rows && planned; r++) {
-		acc->back[r] = fftw_plan_dft_1d((int)acc->m[r], acc->band, acc->band, FFTW_BACKWARD,
-						FFTW_ESTIMATE);
+		acc->back[r] = bs_fft_plan_backward((int)acc->m[r], acc->band, acc->band);
 		planned = acc->back[r] != NULL;
 	}
 	bs_fft_planner_unlock();

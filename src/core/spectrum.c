@@ -25,12 +25,42 @@ static pthread_mutex_t planner_lock = PTHREAD_MUTEX_INITIALIZER;
 void bs_fft_planner_lock(void) { pthread_mutex_lock(&planner_lock); }
 void bs_fft_planner_unlock(void) { pthread_mutex_unlock(&planner_lock); }
 
+/* A plan made without wisdom since the last import; under planner_lock. */
+static int wisdom_grew;
+
+/* Wisdom recorded by estimate planning gives the same plan either way. */
+fftw_plan bs_fft_plan_r2c(int n, double *in, fftw_complex *out)
+{
+	fftw_plan p = fftw_plan_dft_r2c_1d(n, in, out, FFTW_ESTIMATE | FFTW_WISDOM_ONLY);
+	if (!p && (p = fftw_plan_dft_r2c_1d(n, in, out, FFTW_ESTIMATE)))
+		wisdom_grew = 1;
+	return p;
+}
+
+fftw_plan bs_fft_plan_backward(int n, fftw_complex *in, fftw_complex *out)
+{
+	fftw_plan p = fftw_plan_dft_1d(n, in, out, FFTW_BACKWARD, FFTW_ESTIMATE | FFTW_WISDOM_ONLY);
+	if (!p && (p = fftw_plan_dft_1d(n, in, out, FFTW_BACKWARD, FFTW_ESTIMATE)))
+		wisdom_grew = 1;
+	return p;
+}
+
+int bs_fft_wisdom_grew(void)
+{
+	pthread_mutex_lock(&planner_lock);
+	int grew = wisdom_grew;
+	pthread_mutex_unlock(&planner_lock);
+	return grew;
+}
+
 int bs_fft_wisdom_import(const char *text)
 {
 	if (!text)
 		return 0;
 	pthread_mutex_lock(&planner_lock);
 	int ok = fftw_import_wisdom_from_string(text);
+	if (ok)
+		wisdom_grew = 0;
 	pthread_mutex_unlock(&planner_lock);
 	return ok != 0;
 }
@@ -228,7 +258,7 @@ bs_fft_ws *bs_fft_ws_new(size_t n, bs_error *err)
 		goto nomem;
 	/* ESTIMATE: deterministic and instant; MEASURE would time the machine. */
 	pthread_mutex_lock(&planner_lock);
-	ws->r2c = fftw_plan_dft_r2c_1d((int)n, ws->real, ws->half, FFTW_ESTIMATE);
+	ws->r2c = bs_fft_plan_r2c((int)n, ws->real, ws->half);
 	pthread_mutex_unlock(&planner_lock);
 	if (!ws->r2c) {
 		bs_fft_ws_free(ws);
@@ -424,8 +454,7 @@ static int envelope_hilbert(bs_fft_ws *ws, const double *x, double fs, int band,
 	size_t n = ws->n, bins = n / 2 + 1;
 	if (!ws->c2c_back) { /* only the Hilbert methods need the inverse transform */
 		pthread_mutex_lock(&planner_lock);
-		ws->c2c_back = fftw_plan_dft_1d((int)n, ws->full, ws->full, FFTW_BACKWARD,
-						FFTW_ESTIMATE);
+		ws->c2c_back = bs_fft_plan_backward((int)n, ws->full, ws->full);
 		pthread_mutex_unlock(&planner_lock);
 		if (!ws->c2c_back)
 			return BS_ERR_FFT;

@@ -113,7 +113,10 @@ static int same_wisdom(const char *a, const char *b)
 void bs_wisdom_save(char *loaded)
 {
 	char dir[PATH_MAX], path[PATH_MAX];
-	char *now = bs_fft_wisdom_export();
+	char *now = NULL;
+	if (loaded && !bs_fft_wisdom_grew())
+		goto out; /* every plan came from the file: it holds them all */
+	now = bs_fft_wisdom_export();
 	if (!now || (loaded && same_wisdom(now, loaded)) || cache_dir(dir, sizeof dir) ||
 	    bs_wisdom_path(path, sizeof path))
 		goto out;
