@@ -3,6 +3,7 @@
  * CWRU's variable naming (see signal_reader.h).
  */
 #include "io/signal_source.h"
+#include "io/signal_mat_screen.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -120,6 +121,11 @@ static matvar_t *read_var(mat_t *mat, const char *name)
 int bs_signal_open_mat(const char *path, const bs_signal_request *req, bs_signal_reader **out,
 		       bs_signal_info *info, bs_error *err)
 {
+	/* libmatio allocates whatever sizes the file declares: check them first. */
+	int screened = bs_mat_screen(path, req->max_bytes ? req->max_bytes : BS_SIGNAL_MAX_BYTES,
+				     err);
+	if (screened)
+		return screened;
 	Mat_LogInitFunc("bearingsim", quiet_log);
 	mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
 	if (!mat)
