@@ -198,6 +198,17 @@ static void dimensions_beyond_data(void **state)
 	v5_header(&f, 1);
 	matrix(&f, 6, wide, 4, "wide", 9, ones, 8, 0, 0);
 	refused(save(&f, "overflow.mat"), BS_ERR_IO, "\"wide\"", "overflow");
+	/* A name claiming 4 GiB (a fuzzer's file), the array flags tagged as
+	 * libmatio does not read them: it still reads the dimensions and name. */
+	v5_header(&f, 0);
+	int32_t one[2] = { 1, 1 };
+	double x = 1;
+	matrix(&f, 6, one, 2, "name", 9, &x, 8, 0, 0);
+	static const uint8_t odd_flags[4] = { 0x06, 0x10, 0, 0 }, long_name[4] = { 0x0c, 0, 0xf9, 0xff };
+	memcpy(f.b + 136, odd_flags, 4);
+	memcpy(f.b + 172, long_name, 4);
+	refused(save(&f, "name.mat"), BS_ERR_IO, "element 1 at byte 128",
+		"its name runs past the 64 bytes of its element");
 	/* A cell array of 10^8 cells and no cell in it. */
 	static const int32_t cells[2] = { 1, 100000000 };
 	v5_header(&f, 0);
@@ -278,6 +289,10 @@ static void truncated_tag(void **state)
 	put(&f, "\x0e\0\0\0\x40", 5);
 	refused(save(&f, "tag.mat"), BS_ERR_IO, "element 2 at byte 200",
 		"truncated tag (5 of 8 bytes; the file is 205 bytes)");
+	/* Zeros short of a tag are padding, not a claim. */
+	f.n -= 5;
+	put(&f, "\0\0\0\0", 4);
+	passes(save(&f, "padded.mat"));
 }
 
 static void v4_claims(void **state)
@@ -294,6 +309,15 @@ static void v4_claims(void **state)
 	pad_to(&f, 3000);
 	refused(save(&f, "v4.mat"), BS_ERR_IO, "variable \"X001_DE_time\" (matrix 1 at byte 0)",
 		"268435455x1 with its name need 2147483653 bytes, but 2980 follow");
+	/* libmatio reads the type word in either byte order, its M digit then
+	 * gives the order of the rest: here a big-endian word, little-endian
+	 * rows, columns and name length (a fuzzer's file). */
+	static const uint8_t mixed[24] = { 0, 0, 0, 0x28, 0, 0, 0x7e, 0x7e, 1, 0, 0, 0,
+					   0, 0, 0, 0, 2, 0, 0, 0, 'x', 0 };
+	f.n = 0;
+	put(&f, mixed, sizeof mixed);
+	refused(save(&f, "mixed.mat"), BS_ERR_IO, "variable \"x\" (matrix 1 at byte 0)",
+		"2122186752x1 with its name need 4244373506 bytes, but 4 follow");
 }
 
 /* The reader gives exactly x[0..n) from path. */

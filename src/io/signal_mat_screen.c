@@ -16,7 +16,7 @@
 /* v5 data types (the tag's first word) and array classes the screen knows. */
 enum {
 	MI_INT8 = 1, MI_INT32 = 5, MI_UINT32 = 6, MI_MATRIX = 14, MI_COMPRESSED = 15,
-	MX_CELL = 1, MX_STRUCT = 2, MX_CHAR = 4, MX_DOUBLE = 6, MX_UINT64 = 15,
+	MX_CELL = 1, MX_STRUCT = 2, MX_CHAR = 4, MX_DOUBLE = 6, MX_UINT64 = 15, MX_FUNCTION = 16,
 };
 
 /* Bytes of a matrix's headers read (and, compressed, inflated): array flags,
@@ -159,96 +159,130 @@ static void dims_text(const uint8_t *p, size_t n, int big_endian, char *out, siz
 	}
 }
 
-/* The name sub-element as text (printable characters only), "" if unseen. */
-static void name_text(const uint8_t *p, size_t n, int big_endian, char *out, size_t size)
+static uint64_t pad8(uint64_t n)
 {
+	return (n + 7) & ~(uint64_t)7;
+}
+
+/*
+ * Where libmatio finds a matrix's parts (mat5.c, Mat_VarReadNextInfo5),
+ * offsets from the end of its miMATRIX tag: the array flags always take 16
+ * bytes (a class only when tagged miUINT32 or miINT32); the dimensions tag
+ * follows at 16, its numbers (padded to 8 bytes) only when tagged miINT32;
+ * then the name's tag, miINT8 with the name padded to 8 bytes after it, or
+ * 8 bytes in all (a name of up to 4 characters packed in, or none).
+ */
+typedef struct layout {
+	unsigned cls;        /* the array class; 0 when libmatio reads none */
+	uint64_t rank;       /* dimensions, at offset 24 */
+	uint64_t name_tag;   /* offset of the name's tag */
+	uint64_t name_at, name_len; /* where the name's characters are, how many */
+	uint64_t end;        /* after the name: the data's tag, a cell's first element */
+} layout;
+
+/* The layout of the matrix whose first bytes are p[0..n); 0 if n < 24. */
+static int matrix_layout(const uint8_t *p, size_t n, int be, layout *l)
+{
+	if (n < 24)
+		return 0;
+	uint32_t flags_type = get32(p, be);
+	l->cls = flags_type == MI_UINT32 || flags_type == MI_INT32 ? (get32(p + 8, be) & 0xff) : 0;
+	l->rank = get32(p + 16, be) == MI_INT32 ? get32(p + 20, be) / 4 : 0;
+	l->name_tag = 24 + pad8(4 * l->rank);
+	l->name_at = l->name_len = 0;
+	l->end = l->name_tag + 8;
+	if (l->name_tag + 8 <= n) {
+		uint32_t w = get32(p + l->name_tag, be);
+		if (w == MI_INT8) {
+			l->name_at = l->name_tag + 8;
+			l->name_len = get32(p + l->name_tag + 4, be);
+			l->end = l->name_at + pad8(l->name_len);
+		} else if ((w & 0xffff) == MI_INT8 && w >> 16 >= 1 && w >> 16 <= 4) {
+			l->name_at = l->name_tag + 4;
+			l->name_len = w >> 16;
+		}
+	}
+	return 1;
+}
+
+/* The name as text (printable characters only), "" if not within p[0..n). */
+static void name_text(const uint8_t *p, size_t n, int be, char *out, size_t size)
+{
+	layout l;
 	out[0] = '\0';
-	tag f, d, nm;
-	if (!read_tag(p, n, big_endian, &f) || f.span > n ||
-	    !read_tag(p + f.span, n - f.span, big_endian, &d) || f.span + d.span > n)
+	if (!matrix_layout(p, n, be, &l) || !l.name_len || l.name_at + l.name_len > n)
 		return;
-	size_t at = (size_t)(f.span + d.span);
-	if (!read_tag(p + at, n - at, big_endian, &nm) || nm.type != MI_INT8 ||
-	    at + nm.head + nm.bytes > n)
-		return;
-	size_t len = nm.bytes < size - 1 ? (size_t)nm.bytes : size - 1;
+	size_t len = l.name_len < size - 1 ? (size_t)l.name_len : size - 1;
 	for (size_t i = 0; i < len; i++) {
-		unsigned char c = p[at + nm.head + i];
+		unsigned char c = p[l.name_at + i];
 		out[i] = c >= 0x20 && c < 0x7f && c != '"' ? (char)c : '?';
 	}
 	out[len] = '\0';
 }
 
+/* A part of a matrix ending at offset end past what it may take (room) or
+ * past the bytes read (n, more bytes existing when more): the message. */
+static int past(screen *sc, uint64_t end, size_t n, uint64_t room, int more, const char *part,
+		const char *room_text, const char *where)
+{
+	if (end > room || (end > n && !more))
+		return bs_error_set(sc->err, BS_ERR_IO, "", "%s: its %s run%s past %s; truncated or "
+				    "damaged", where, part, strcmp(part, "name") ? "" : "s",
+				    room_text);
+	if (end > n) /* MATLAB writes at most 63-character names and few dimensions */
+		return bs_error_set(sc->err, BS_ERR_PARSE, "", "%s: its %s take more than the %d "
+				    "bytes of headers the reader accepts", where, part, HEAD_MAX);
+	return BS_OK;
+}
+
 /*
- * A matrix's headers: p[0..n) are the first bytes after its miMATRIX tag,
- * room the bytes its content may take (what the element declares, and for
- * a compressed one no more than the compressed bytes can inflate to, as
- * room_text says).  Each sub-element must fit in room, and the data the
- * dimensions claim in the data sub-element.
+ * A matrix's headers: p[0..n) are the first bytes after its miMATRIX tag
+ * (more when bytes after them exist), room the bytes its content may take
+ * (what the element declares, and for a compressed one no more than the
+ * compressed bytes can inflate to, as room_text says).  Dimensions and name
+ * must fit in room, and the data the dimensions claim in what follows.
  */
-static int screen_matrix(screen *sc, const uint8_t *p, size_t n, uint64_t room,
+static int screen_matrix(screen *sc, const uint8_t *p, size_t n, int more, uint64_t room,
 			 const char *room_text, const char *where)
 {
 	int be = sc->big_endian;
-	tag f, d, nm;
-	if (!read_tag(p, n, be, &f) || f.type != MI_UINT32 || f.bytes < 8 || f.span > n)
-		return BS_OK; /* not a matrix libmatio reads; it refuses it itself */
-	unsigned cls = get32(p + f.head, be) & 0xff;
-	if (!read_tag(p + f.span, n - f.span, be, &d) || d.type != MI_INT32)
-		return BS_OK;
-	uint64_t at = f.span + d.span;
-	if (at > room)
-		return bs_error_set(sc->err, BS_ERR_IO, "", "%s: its dimensions (%llu bytes) run past "
-				    "%s; truncated or damaged", where, (ull)d.bytes, room_text);
-	if (at > n)
-		return bs_error_set(sc->err, BS_ERR_PARSE, "", "%s: %llu dimensions, more than the "
-				    "%d the reader accepts", where, (ull)(d.bytes / 4),
-				    (HEAD_MAX - 24) / 4);
-	size_t rank = (size_t)(d.bytes / 4);
-	const uint8_t *dims = p + f.span + d.head;
+	layout l;
+	if (!matrix_layout(p, n, be, &l))
+		return BS_OK; /* fewer bytes than libmatio's fixed headers: it reads nothing */
+	int rc = past(sc, l.name_tag + 8, n, room, more, "dimensions", room_text, where);
+	if (rc)
+		return rc;
 	uint64_t numel = 1;
 	char shape[64];
-	dims_text(dims, rank, be, shape, sizeof shape);
-	for (size_t i = 0; i < rank; i++) {
-		int32_t k = (int32_t)get32(dims + 4 * i, be);
-		if (k < 0)
-			return bs_error_set(sc->err, BS_ERR_IO, "", "%s: negative dimension %ld; "
-					    "damaged", where, (long)k);
-		if (!mul_ok(numel, (uint64_t)k, &numel))
+	dims_text(p + 24, (size_t)l.rank, be, shape, sizeof shape);
+	for (uint64_t i = 0; i < l.rank; i++)
+		if (!mul_ok(numel, get32(p + 24 + 4 * i, be), &numel))
 			return bs_error_set(sc->err, BS_ERR_IO, "", "%s: dimensions %s overflow; "
 					    "damaged", where, shape);
-	}
-	if (!read_tag(p + at, n - at, be, &nm) || at + nm.span > room)
-		return bs_error_set(sc->err, BS_ERR_IO, "", "%s: its name runs past %s; truncated "
-				    "or damaged", where, room_text);
-	if (at + nm.span > n) /* MATLAB's names have at most 63 characters */
-		return bs_error_set(sc->err, BS_ERR_PARSE, "", "%s: a name of %llu bytes, longer "
-				    "than the reader accepts", where, (ull)nm.bytes);
-	at += nm.span;
+	rc = past(sc, l.end, n, room, more, "name", room_text, where);
+	if (rc)
+		return rc;
 
-	uint64_t need = 0, have = room - at;
+	uint64_t at = l.end, need = 0, have = room - at;
 	const char *unit = "";
-	if (cls == MX_CELL) { /* every cell is an element with an 8-byte tag at least */
+	if (l.cls == MX_CELL || l.cls == MX_FUNCTION) { /* each an element: 8 bytes or more */
 		if (!mul_ok(numel, 8, &need))
 			need = UINT64_MAX;
 		unit = "cells of at least 8 bytes";
-	} else if (cls == MX_STRUCT) { /* one element per field and struct element */
-		tag len, names;
-		if (!read_tag(p + at, n - at, be, &len) || len.bytes != 4 ||
-		    !read_tag(p + at + len.span, n - at - len.span, be, &names))
-			return BS_OK;
-		uint32_t name_len = get32(p + at + len.head, be);
-		uint64_t fields = name_len ? names.bytes / name_len : 0;
-		at += len.span + names.span;
+	} else if (l.cls == MX_STRUCT) { /* the field name length, the names, an element each */
+		if (at + 16 > n || (get32(p + at, be) & 0xffff) != MI_INT32 || !get32(p + at + 4, be))
+			return BS_OK; /* libmatio reads no fields */
+		uint32_t name_len = get32(p + at + 4, be), w = get32(p + at + 8, be);
+		uint64_t names = w == MI_INT8 ? get32(p + at + 12, be) : w >> 16;
+		at += 16 + (w == MI_INT8 ? pad8(names) : 0);
 		if (at > room)
-			return bs_error_set(sc->err, BS_ERR_IO, "", "%s: its field names (%llu bytes) "
-					    "run past %s; truncated or damaged", where,
-					    (ull)names.bytes, room_text);
+			return bs_error_set(sc->err, BS_ERR_IO, "", "%s: its field names run past %s; "
+					    "truncated or damaged", where, room_text);
 		have = room - at;
-		if (!mul_ok(numel, fields, &need) || !mul_ok(need, 8, &need))
+		if (!mul_ok(numel, names / name_len, &need) || !mul_ok(need, 8, &need))
 			need = UINT64_MAX;
 		unit = "struct fields of at least 8 bytes";
-	} else if (cls == MX_CHAR || (cls >= MX_DOUBLE && cls <= MX_UINT64)) {
+	} else if (l.cls == MX_CHAR || (l.cls >= MX_DOUBLE && l.cls <= MX_UINT64)) {
 		/* MATLAB may store numbers in a narrower type than their class
 		 * (small integers of a double array as uint8): the stored type's
 		 * size is what the file must hold. */
@@ -267,8 +301,8 @@ static int screen_matrix(screen *sc, const uint8_t *p, size_t n, uint64_t room,
 		unit = size == 1 ? "elements of 1 byte" : size == 2 ? "elements of 2 bytes" :
 		       size == 4 ? "elements of 4 bytes" : "elements of 8 bytes";
 		uint64_t mem = UINT64_MAX;
-		if (class_size(cls) && need <= have &&
-		    (!mul_ok(numel, class_size(cls), &mem) || mem > sc->cap))
+		if (class_size(l.cls) && need <= have &&
+		    (!mul_ok(numel, class_size(l.cls), &mem) || mem > sc->cap))
 			return bs_error_set(sc->err, BS_ERR_RANGE, "", "%s: %s elements need %llu MiB "
 					    "in memory, more than the %llu MiB read whole", where,
 					    shape, (ull)(mem >> 20), (ull)(sc->cap >> 20));
@@ -290,9 +324,17 @@ static int screen_element(screen *sc, uint64_t offset, int index, uint64_t *next
 	char where[160];
 	snprintf(where, sizeof where, "element %d at byte %llu", index, (ull)offset);
 	tag t;
-	if (!read_tag(buf, got, sc->big_endian, &t))
+	if (!read_tag(buf, got, sc->big_endian, &t)) {
+		size_t zeros = 0;
+		while (zeros < got && buf[zeros] == 0)
+			zeros++;
+		if (zeros == got) { /* padding to a multiple of 8 after a compressed element */
+			*next = sc->size;
+			return BS_OK;
+		}
 		return bs_error_set(sc->err, BS_ERR_IO, "", "%s: truncated tag (%zu of 8 bytes; the "
 				    "file is %llu bytes)", where, got, (ull)sc->size);
+	}
 	uint64_t left = sc->size - offset - t.head;
 	uint64_t present = t.bytes < left ? t.bytes : left;
 	uint8_t inner[HEAD_MAX];
@@ -325,7 +367,8 @@ static int screen_element(screen *sc, uint64_t offset, int index, uint64_t *next
 	char room_text[128];
 	if (t.type == MI_MATRIX) {
 		snprintf(room_text, sizeof room_text, "the %llu bytes of its element", (ull)t.bytes);
-		return screen_matrix(sc, head, head_len, t.bytes, room_text, where);
+		return screen_matrix(sc, head, head_len, t.bytes > head_len, t.bytes, room_text,
+				     where);
 	}
 	if (t.type == MI_COMPRESSED && m.type == MI_MATRIX) {
 		uint64_t most = t.bytes * BS_MAT_DEFLATE_MAX_RATIO;
@@ -335,7 +378,7 @@ static int screen_element(screen *sc, uint64_t offset, int index, uint64_t *next
 		else
 			snprintf(room_text, sizeof room_text, "the %llu bytes that %llu compressed "
 				 "bytes can inflate to", (ull)most, (ull)t.bytes);
-		return screen_matrix(sc, head + m.head, head_len - m.head,
+		return screen_matrix(sc, head + m.head, head_len - m.head, head_len == sizeof inner,
 				     m.bytes < most ? m.bytes : most, room_text, where);
 	}
 	return BS_OK;
@@ -359,11 +402,23 @@ static unsigned v4_precision_size(unsigned p)
 	return p < 6 ? size[p] : 0;
 }
 
-/* A v4 MOPT type word: M (byte order 0 little, 1 big), O 0, P, T <= 2. */
-static int v4_type_ok(uint32_t mopt, unsigned m)
+/*
+ * A v4 type word MOPT as libmatio reads it: in either byte order (swapped
+ * when the host's order gives a value outside 0..4052), M the byte order
+ * of the rest (0 little-, 1 big-endian), O 0, P a known precision, T <= 2.
+ * *big_endian receives M; 0 when the word is no v4 type.
+ */
+static int v4_type(const uint8_t *p, int *big_endian, uint32_t *mopt)
 {
-	return mopt / 1000 == m && mopt / 100 % 10 == 0 && v4_precision_size(mopt / 10 % 10) &&
-	       mopt % 10 <= 2;
+	uint32_t v = get32(p, 0);
+	if (v > 4052)
+		v = get32(p, 1);
+	*mopt = v;
+	if (v > 4052 || v / 1000 > 1 || v / 100 % 10 != 0 || !v4_precision_size(v / 10 % 10) ||
+	    v % 10 > 2)
+		return 0;
+	*big_endian = v / 1000 == 1;
+	return 1;
 }
 
 /* v4: 20-byte headers (type, rows, columns, imaginary flag, name length),
@@ -374,28 +429,19 @@ static int screen_v4(screen *sc)
 	for (int index = 1; offset < sc->size; index++) {
 		uint8_t h[20 + 64];
 		size_t got = read_at(sc, offset, h, sizeof h);
-		if (offset == 0) {
-			if (got < 20)
-				return BS_OK;
-			if (v4_type_ok(get32(h, 0), 0))
-				sc->big_endian = 0;
-			else if (v4_type_ok(get32(h, 1), 1))
-				sc->big_endian = 1;
-			else
-				return BS_OK;
-		}
+		uint32_t mopt;
+		int be = 0;
+		if (got < 4 || !v4_type(h, &be, &mopt))
+			return BS_OK; /* libmatio stops reading here, or (first) tries HDF5 */
+		sc->big_endian = be;
 		char where[160];
 		snprintf(where, sizeof where, "matrix %d at byte %llu", index, (ull)offset);
 		if (got < 20)
 			return bs_error_set(sc->err, BS_ERR_IO, "", "%s: truncated header (%zu of 20 "
 					    "bytes; the file is %llu bytes)", where, got,
 					    (ull)sc->size);
-		int be = sc->big_endian;
-		uint32_t mopt = get32(h, be), rows = get32(h + 4, be), cols = get32(h + 8, be);
+		uint32_t rows = get32(h + 4, be), cols = get32(h + 8, be);
 		uint32_t imag = get32(h + 12, be), name_len = get32(h + 16, be);
-		if (!v4_type_ok(mopt, (unsigned)be))
-			return bs_error_set(sc->err, BS_ERR_IO, "", "%s: type %lu is not a v4 matrix "
-					    "type; damaged", where, (unsigned long)mopt);
 		if (name_len > 1 && name_len <= got - 20 && name_len <= 64) {
 			char name[64];
 			for (uint32_t i = 0; i + 1 < name_len; i++) {
