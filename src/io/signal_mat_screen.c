@@ -43,13 +43,18 @@ typedef struct tag {
 	uint32_t type;
 	uint64_t bytes;  /* declared data bytes */
 	size_t head;     /* 4 (small form) or 8 */
-	uint64_t span;   /* tag and data, padded to 8 bytes */
 } tag;
 
 static uint32_t get32(const uint8_t *p, int big_endian)
 {
 	return big_endian ? (uint32_t)p[0] << 24 | (uint32_t)p[1] << 16 | (uint32_t)p[2] << 8 | p[3]
 			  : (uint32_t)p[3] << 24 | (uint32_t)p[2] << 16 | (uint32_t)p[1] << 8 | p[0];
+}
+
+/* n rounded up to a multiple of 8: v5 elements and sub-elements are aligned. */
+static uint64_t pad8(uint64_t n)
+{
+	return (n + 7) & ~(uint64_t)7;
 }
 
 /* a * b into *r; 0 when it overflows. */
@@ -71,12 +76,10 @@ static int read_tag(const uint8_t *p, size_t avail, int big_endian, tag *t)
 		t->type = w & 0xffff;
 		t->bytes = w >> 16;
 		t->head = 4;
-		t->span = 8;
 	} else {
 		t->type = w;
 		t->bytes = get32(p + 4, big_endian);
 		t->head = 8;
-		t->span = 8 + ((t->bytes + 7) & ~(uint64_t)7);
 	}
 	return 1;
 }
@@ -157,11 +160,6 @@ static void dims_text(const uint8_t *p, size_t n, int big_endian, char *out, siz
 		used += (size_t)snprintf(out + used, size - used, "%s%lu", i ? "x" : "",
 					 (unsigned long)get32(p + 4 * i, big_endian));
 	}
-}
-
-static uint64_t pad8(uint64_t n)
-{
-	return (n + 7) & ~(uint64_t)7;
 }
 
 /*
@@ -323,8 +321,7 @@ static int screen_element(screen *sc, uint64_t offset, int index, uint64_t *next
 	size_t got = read_at(sc, offset, buf, sizeof buf);
 	char where[160];
 	snprintf(where, sizeof where, "element %d at byte %llu", index, (ull)offset);
-	tag t;
-	if (!read_tag(buf, got, sc->big_endian, &t)) {
+	if (got < 8) {
 		size_t zeros = 0;
 		while (zeros < got && buf[zeros] == 0)
 			zeros++;
@@ -335,52 +332,57 @@ static int screen_element(screen *sc, uint64_t offset, int index, uint64_t *next
 		return bs_error_set(sc->err, BS_ERR_IO, "", "%s: truncated tag (%zu of 8 bytes; the "
 				    "file is %llu bytes)", where, got, (ull)sc->size);
 	}
-	uint64_t left = sc->size - offset - t.head;
-	uint64_t present = t.bytes < left ? t.bytes : left;
+	/* Top-level tags and a compressed element's first tag are two whole
+	 * words for libmatio, never the packed form. */
+	uint32_t type = get32(buf, sc->big_endian);
+	uint64_t bytes = get32(buf + 4, sc->big_endian), left = sc->size - offset - 8;
+	uint64_t present = bytes < left ? bytes : left;
 	uint8_t inner[HEAD_MAX];
-	const uint8_t *head = buf + t.head;
-	size_t head_len = got - t.head < present ? got - t.head : (size_t)present;
-	if (t.type == MI_COMPRESSED) {
-		int rc = inflate_head(sc, offset + t.head, present, inner, sizeof inner, &head_len,
-				      where);
+	const uint8_t *head = buf + 8;
+	size_t head_len = got - 8 < present ? got - 8 : (size_t)present;
+	uint64_t inner_bytes = 0;
+	if (type == MI_COMPRESSED) {
+		int rc = inflate_head(sc, offset + 8, present, inner, sizeof inner, &head_len, where);
 		if (rc)
 			return rc;
-		head = inner;
+		if (head_len >= 8 && get32(inner, sc->big_endian) == MI_MATRIX) {
+			inner_bytes = get32(inner + 4, sc->big_endian);
+			head = inner + 8;
+			head_len -= 8;
+		} else {
+			head_len = 0; /* libmatio stops at anything but a matrix inside */
+		}
 	}
 	/* Name the variable in messages when its headers can be read. */
-	tag m = { 0 };
 	char name[64] = "";
-	if (t.type == MI_MATRIX)
-		name_text(head, head_len, sc->big_endian, name, sizeof name);
-	else if (t.type == MI_COMPRESSED && read_tag(head, head_len, sc->big_endian, &m) &&
-		 m.type == MI_MATRIX)
-		name_text(head + m.head, head_len - m.head, sc->big_endian, name, sizeof name);
+	name_text(head, head_len, sc->big_endian, name, sizeof name);
 	if (name[0])
 		snprintf(where, sizeof where, "variable \"%s\" (element %d at byte %llu)", name,
 			 index, (ull)offset);
 
-	if (t.bytes > left)
+	if (bytes > left)
 		return bs_error_set(sc->err, BS_ERR_IO, "", "%s: declares %llu bytes, but %llu follow "
 				    "its tag (the file is %llu bytes); truncated or damaged", where,
-				    (ull)t.bytes, (ull)left, (ull)sc->size);
-	*next = offset + (t.type == MI_COMPRESSED ? t.head + t.bytes : t.span);
+				    (ull)bytes, (ull)left, (ull)sc->size);
 	char room_text[128];
-	if (t.type == MI_MATRIX) {
-		snprintf(room_text, sizeof room_text, "the %llu bytes of its element", (ull)t.bytes);
-		return screen_matrix(sc, head, head_len, t.bytes > head_len, t.bytes, room_text,
-				     where);
+	if (type == MI_MATRIX) {
+		*next = offset + 8 + pad8(bytes);
+		snprintf(room_text, sizeof room_text, "the %llu bytes of its element", (ull)bytes);
+		return screen_matrix(sc, head, head_len, bytes > head_len, bytes, room_text, where);
 	}
-	if (t.type == MI_COMPRESSED && m.type == MI_MATRIX) {
-		uint64_t most = t.bytes * BS_MAT_DEFLATE_MAX_RATIO;
-		if (m.bytes <= most)
+	if (type == MI_COMPRESSED && head_len > 0) {
+		*next = offset + 8 + bytes;
+		uint64_t most = bytes * BS_MAT_DEFLATE_MAX_RATIO;
+		if (inner_bytes <= most)
 			snprintf(room_text, sizeof room_text, "the %llu bytes its compressed element "
-				 "declares", (ull)m.bytes);
+				 "declares", (ull)inner_bytes);
 		else
 			snprintf(room_text, sizeof room_text, "the %llu bytes that %llu compressed "
-				 "bytes can inflate to", (ull)most, (ull)t.bytes);
-		return screen_matrix(sc, head + m.head, head_len - m.head, head_len == sizeof inner,
-				     m.bytes < most ? m.bytes : most, room_text, where);
+				 "bytes can inflate to", (ull)most, (ull)bytes);
+		return screen_matrix(sc, head, head_len, head_len == sizeof inner - 8,
+				     inner_bytes < most ? inner_bytes : most, room_text, where);
 	}
+	*next = sc->size; /* libmatio stops reading at any other element */
 	return BS_OK;
 }
 
