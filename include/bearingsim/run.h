@@ -81,6 +81,25 @@ typedef struct bs_run_hooks {
 int bs_run(const bs_scenario *sc, const bs_run_hooks *hooks, bs_result *out,
 	   bs_error *err);
 
+/* The most runs bs_run_group integrates side by side. */
+#define BS_RUN_GROUP_MAX 4
+
+/*
+ * bs_run for n (1 .. BS_RUN_GROUP_MAX) scenarios at once: out[i] and err[i]
+ * are run i's.  Where the scenarios differ only in the initial state and
+ * random.seed, use the paper's scheme (solver.method = rk4) without slip or
+ * the path, and sample at the step (analysis.sample_rate_hz = 0), their
+ * integration advances them in lanes of one loop that share the ball
+ * tables (bearing_rk4_lanes.h); otherwise one after the other.  Either way
+ * every result is bit-identical to bs_run's for its scenario.
+ * Returns BS_OK with every out[i] owned by the caller, or the first
+ * failure's status with *failed its index, out[*failed] empty and
+ * err[*failed] saying why; the other results are then released too.  Each
+ * cpu_seconds holds an equal share of the shared integration.
+ */
+int bs_run_group(const bs_scenario *const *sc, int n, const bs_run_hooks *hooks,
+		 bs_result *out, bs_error *err, int *failed);
+
 /*
  * Analyse a trace that is already filled: metrics and both spectra.
  * ws may be NULL (the calling thread's cached workspace is used: made on

@@ -20,9 +20,7 @@ int bs_bearing_rk4_serves(const bs_sim *sim)
 	       !sim->bearing.path.enabled;
 }
 
-/* The table that the system's table_at would find for t without making
- * one, or NULL. */
-static const bs_balls *kept_table(const bs_bearing_system *bs, double t)
+const bs_balls *bs_bearing_rk4_kept_table(const bs_bearing_system *bs, double t)
 {
 	if (bs->bm->t == t)
 		return bs->bm;
@@ -50,12 +48,7 @@ static const bs_balls *kept_table(const bs_bearing_system *bs, double t)
  * alone gives the same table.  Otherwise (and for inner-race, ball and
  * wide defects) the full table is made.
  */
-typedef struct shortcut {
-	int usable;                      /* every defect on the outer race, narrow */
-	double limit[BS_MAX_DEFECTS];    /* pitches: nearer than this, test in full */
-} shortcut;
-
-static void shortcut_init(const bs_model *m, shortcut *sc)
+void bs_bearing_rk4_shortcut_init(const bs_model *m, bs_rk4_shortcut *sc)
 {
 	sc->usable = m->n_defects > 0;
 	for (int k = 0; k < m->n_defects; k++) {
@@ -72,7 +65,7 @@ static void shortcut_init(const bs_model *m, shortcut *sc)
 }
 
 /* 1 when no ball can be within any defect's reach at this cage angle. */
-static int no_ball_near(const bs_model *m, const shortcut *sc, double cage)
+static int no_ball_near(const bs_model *m, const bs_rk4_shortcut *sc, double cage)
 {
 	for (int k = 0; k < m->n_defects; k++) {
 		double q = (m->def[k].alpha - cage) * m->inv_pitch; /* centre, in ball pitches */
@@ -85,7 +78,7 @@ static int no_ball_near(const bs_model *m, const shortcut *sc, double cage)
 }
 
 /* bs_model_balls_from, by the shortcut when it gives the same table. */
-static void table(const bs_model *m, const shortcut *sc, double t, double cage, double cc,
+static void table(const bs_model *m, const bs_rk4_shortcut *sc, double t, double cage, double cc,
 		  double cs, bs_balls *b)
 {
 	if (sc->usable && no_ball_near(m, sc, cage))
@@ -95,14 +88,13 @@ static void table(const bs_model *m, const shortcut *sc, double t, double cage, 
 }
 
 /* bs_model_balls, by the shortcut when it gives the same table. */
-static void exact_table(const bs_model *m, const shortcut *sc, double t, bs_balls *b)
+static void exact_table(const bs_model *m, const bs_rk4_shortcut *sc, double t, bs_balls *b)
 {
 	double cage = bs_model_cage_angle(m, t);
 	table(m, sc, t, cage, cos(cage), sin(cage), b);
 }
 
-/* The tables at the middle and end of grid step n from the one at its start. */
-static void step_tables(const bs_bearing_system *bs, const shortcut *sc, long n,
+void bs_bearing_rk4_step_tables(const bs_bearing_system *bs, const bs_rk4_shortcut *sc, long n,
 			const bs_balls *b0, double tm, double t1, bs_balls *bm, bs_balls *b1)
 {
 	const bs_model *m = &bs->m;
@@ -132,8 +124,7 @@ static void dense_sample(bs_sim *sim, double ts, double tm, const bs_balls *bm, 
 	sim->st->stats.evaluations++;
 }
 
-/* The step record that the sampler's dense output reads (stepper.h). */
-static void set_last(bs_step *ls, double t0, double t1, const double *s0, const double *f0,
+void bs_bearing_rk4_set_last(bs_step *ls, double t0, double t1, const double *s0, const double *f0,
 		     const double *s1, const double *f1)
 {
 	ls->t0 = t0;
@@ -156,12 +147,12 @@ __attribute__((flatten)) int bs_bearing_rk4_advance(bs_sim *sim, double stop, bs
 	if (!st->f_valid || st->f_piece != BS_PIECE_BY_TIME || !(st->t < stop) ||
 	    st->n + 1 >= st->n_grid)
 		return BS_OK;
-	const bs_balls *kept = kept_table(bs, st->t);
+	const bs_balls *kept = bs_bearing_rk4_kept_table(bs, st->t);
 	if (!kept)
 		return BS_OK;
 
-	shortcut sc;
-	shortcut_init(m, &sc);
+	bs_rk4_shortcut sc;
+	bs_bearing_rk4_shortcut_init(m, &sc);
 	bs_balls tab[3];
 	bs_balls *b0 = &tab[0], *bm = &tab[1], *b1 = &tab[2];
 	*b0 = *kept;
@@ -180,7 +171,7 @@ __attribute__((flatten)) int bs_bearing_rk4_advance(bs_sim *sim, double stop, bs
 	while (t0 < stop && n + 1 < st->n_grid) {
 		double t1 = bs_stepper_grid_time(st, n + 1);
 		double h = t1 - t0, tm = 0.5 * (t0 + t1);
-		step_tables(bs, &sc, n, b0, tm, t1, bm, b1);
+		bs_bearing_rk4_step_tables(bs, &sc, n, b0, tm, t1, bm, b1);
 		for (int j = 0; j < 4; j++)
 			y[j] = s0[j] + h / 2 * f0[j];
 		bs_model_deriv_inline(m, bm, BS_PIECE_BY_TIME, y, k2);
@@ -210,7 +201,7 @@ __attribute__((flatten)) int bs_bearing_rk4_advance(bs_sim *sim, double stop, bs
 			}
 			_Alignas(16) double sd[4], fd[4];
 			if (!last_set++)
-				set_last(&st->last, t0, t1, s0, f0, s1, f1);
+				bs_bearing_rk4_set_last(&st->last, t0, t1, s0, f0, s1, f1);
 			dense_sample(sim, ts, tm, bm, sd, fd);
 			bs_sim_store_shaft(tr, k, sd, fd);
 		}
@@ -231,7 +222,7 @@ __attribute__((flatten)) int bs_bearing_rk4_advance(bs_sim *sim, double stop, bs
 	if (n == st->n)
 		return rc;
 	/* Hand the state back as the generic stepper would have left it. */
-	set_last(&st->last, t_prev, t0, s1, f1, s0, f0);
+	bs_bearing_rk4_set_last(&st->last, t_prev, t0, s1, f1, s0, f0);
 	st->t = t0;
 	st->n = n;
 	for (int j = 0; j < 4; j++) {

@@ -37,4 +37,34 @@ int bs_bearing_rk4_serves(const struct bs_sim *sim);
  */
 int bs_bearing_rk4_advance(struct bs_sim *sim, double stop, bs_error *err);
 
+/*
+ * The kernel's parts that the lanes kernel (bearing_rk4_lanes.h) shares, so
+ * that both make the same tables by the same arithmetic.
+ */
+#include "bearingsim/model.h"
+#include "bearingsim/stepper.h"
+#include "system_bearing.h"
+
+/* The closed-form membership shortcut of bs_model_balls_from. */
+typedef struct bs_rk4_shortcut {
+	int usable;                      /* every defect on the outer race, narrow */
+	double limit[BS_MAX_DEFECTS];    /* pitches: nearer than this, test in full */
+} bs_rk4_shortcut;
+
+void bs_bearing_rk4_shortcut_init(const bs_model *m, bs_rk4_shortcut *sc);
+
+/* The table that the system's table_at would find for t without making
+ * one, or NULL. */
+const bs_balls *bs_bearing_rk4_kept_table(const bs_bearing_system *bs, double t);
+
+/* The tables at the middle (tm) and end (t1) of grid step n from b0, the
+ * one at its start, as the system would make them. */
+void bs_bearing_rk4_step_tables(const bs_bearing_system *bs, const bs_rk4_shortcut *sc, long n,
+				const bs_balls *b0, double tm, double t1, bs_balls *bm,
+				bs_balls *b1);
+
+/* The step record that the sampler's dense output reads (stepper.h). */
+void bs_bearing_rk4_set_last(bs_step *ls, double t0, double t1, const double *s0,
+			     const double *f0, const double *s1, const double *f1);
+
 #endif /* BS_BEARING_RK4_H */

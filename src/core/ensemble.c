@@ -348,6 +348,7 @@ typedef struct pool {
 	bs_error fail_err;
 	double cpu;
 	bs_result nominal;     /* member 0, kept for the verdict (trace included) */
+	int group_size;        /* members per bs_run_group: 1 .. BS_RUN_GROUP_MAX */
 } pool;
 
 /* bs_run's progress hook: forward the caller's cancel flag to the pool. */
@@ -372,39 +373,52 @@ static int members_stop(void *user)
 	return 0;
 }
 
-/* Member i, on any thread. */
-static void run_member(void *user, size_t member, int worker)
+/*
+ * Members group * p->group_size onwards (p->group_size of them, the last
+ * group fewer), on any thread.  bs_run_group advances a group's members in
+ * the lanes of one loop; each result is the one bs_run would give.
+ */
+static void run_members(void *user, size_t group, int worker)
 {
 	(void)worker;
 	pool *p = user;
-	int n = p->out->members, i = (int)member;
+	int n = p->out->members, first = (int)group * p->group_size;
+	int count = n - first < p->group_size ? n - first : p->group_size;
 	bs_run_hooks rh = { .progress = member_progress, .user = p, .cancel = &p->stop };
-	bs_scenario sc;
-	bs_ensemble_member(p->sc, p->opts, i, &sc);
-	p->out->initial[i] = sc.initial;
-	p->out->seed[i] = sc.random.seed;
-	bs_result r;
-	bs_error err;
-	int rc = bs_run(&sc, &rh, &r, &err);
+	bs_scenario sc[BS_RUN_GROUP_MAX];
+	const bs_scenario *each[BS_RUN_GROUP_MAX];
+	for (int i = 0; i < count; i++) {
+		bs_ensemble_member(p->sc, p->opts, first + i, &sc[i]);
+		p->out->initial[first + i] = sc[i].initial;
+		p->out->seed[first + i] = sc[i].random.seed;
+		each[i] = &sc[i];
+	}
+	bs_result r[BS_RUN_GROUP_MAX];
+	bs_error err[BS_RUN_GROUP_MAX];
+	int failed = -1;
+	int rc = bs_run_group(each, count, &rh, r, err, &failed);
 	pthread_mutex_lock(&p->lock);
 	if (rc == BS_OK) {
-		p->out->member[i] = r.metrics;
-		p->out->stats[i] = r.stats;
-		p->cpu += r.cpu_seconds;
-		p->done++;
-		if (p->hooks && p->hooks->progress)
-			p->hooks->progress(p->hooks->user, (double)p->done / n);
-	} else if (rc != BS_ERR_CANCELLED && (p->fail_member < 0 || i < p->fail_member)) {
-		p->fail_member = i;
-		p->fail_err = err;
+		for (int i = 0; i < count; i++) {
+			p->out->member[first + i] = r[i].metrics;
+			p->out->stats[first + i] = r[i].stats;
+			p->cpu += r[i].cpu_seconds;
+			p->done++;
+			if (p->hooks && p->hooks->progress)
+				p->hooks->progress(p->hooks->user, (double)p->done / n);
+		}
+	} else if (rc != BS_ERR_CANCELLED &&
+		   (p->fail_member < 0 || first + failed < p->fail_member)) {
+		p->fail_member = first + failed;
+		p->fail_err = err[failed];
 		atomic_store(&p->stop, 1);
 	}
-	int keep = rc == BS_OK && i == 0;
+	int keep = rc == BS_OK && first == 0;
 	if (keep)
-		p->nominal = r;  /* freed by bs_ensemble_run after the verdict */
+		p->nominal = r[0];  /* freed by bs_ensemble_run after the verdict */
 	pthread_mutex_unlock(&p->lock);
-	if (!keep)
-		bs_result_done(&r);
+	for (int i = rc == BS_OK ? keep : count; i < count; i++)
+		bs_result_done(&r[i]);
 }
 
 void bs_ensemble_done(bs_ensemble *out)
@@ -558,10 +572,14 @@ int bs_ensemble_run(const bs_scenario *sc, const bs_ensemble_opts *opts,
 		jobs = n;
 	out->opts.jobs = jobs;
 
-	pool p = { .sc = sc, .opts = opts, .hooks = hooks, .out = out, .fail_member = -1 };
+	/* Groups enough to keep every job busy, as large as the lanes allow. */
+	int per_job = (n + jobs - 1) / jobs;
+	pool p = { .sc = sc, .opts = opts, .hooks = hooks, .out = out, .fail_member = -1,
+		   .group_size = per_job < BS_RUN_GROUP_MAX ? per_job : BS_RUN_GROUP_MAX };
 	atomic_init(&p.stop, 0);
 	pthread_mutex_init(&p.lock, NULL);
-	bs_parallel_for(jobs, (size_t)n, run_member, members_stop, &p);
+	size_t groups = ((size_t)n + (size_t)p.group_size - 1) / (size_t)p.group_size;
+	bs_parallel_for(jobs, groups, run_members, members_stop, &p);
 	pthread_mutex_destroy(&p.lock);
 
 	if (p.fail_member >= 0) {

@@ -12,6 +12,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "sim_internal.h"
+
 /* Simulated time per advance call: small enough for a live progress bar
  * and a prompt cancel, large enough that the call overhead is nil. */
 #define BS_RUN_CHUNKS 100
@@ -203,37 +205,45 @@ void bs_result_done(bs_result *out)
 	memset(out, 0, sizeof *out);
 }
 
-int bs_run(const bs_scenario *sc, const bs_run_hooks *hooks, bs_result *out, bs_error *err)
+/*
+ * The run's first part: the checks, the derived quantities into out, and
+ * the simulator (NULL with *rc and err set on failure).
+ */
+static bs_sim *run_start(const bs_scenario *sc, bs_result *out, int *rc, bs_error *err)
 {
-	double cpu0 = thread_cpu_seconds();
-	int rc;
 	memset(out, 0, sizeof *out);
 	bs_error_clear(err);
-	if ((rc = bs_scenario_validate(sc, err)))
-		return rc;
+	if ((*rc = bs_scenario_validate(sc, err)))
+		return NULL;
 	out->scenario = *sc;
 	/* The result states the span it simulated (auto resolved, scenario.h). */
 	out->scenario.solver.duration = bs_scenario_duration(sc);
-	if ((rc = bs_derive(sc, &out->derived, err)))
-		return rc;
-
+	if ((*rc = bs_derive(sc, &out->derived, err)))
+		return NULL;
 	/* The simulation records from bs_scenario_record_start (0 for auto). */
 	bs_scenario rec = *sc;
 	rec.analysis.window_start = bs_scenario_record_start(sc);
 	bs_sim *sim = bs_sim_new(&rec, &out->derived, err);
 	if (!sim)
-		return err ? (int)err->status : BS_ERR_NOMEM;
-	double chunk = bs_scenario_duration(sc) / BS_RUN_CHUNKS;
-	while (!bs_sim_done(sim)) {
-		if (hooks && hooks->cancel && atomic_load(hooks->cancel)) {
-			rc = bs_error_set(err, BS_ERR_CANCELLED, "", "the run was cancelled");
-			break;
-		}
-		if ((rc = bs_sim_advance(sim, bs_sim_time(sim) + chunk, err)))
-			break;
-		if (hooks && hooks->progress)
-			hooks->progress(hooks->user, bs_sim_progress(sim));
-	}
+		*rc = err ? (int)err->status : BS_ERR_NOMEM;
+	return sim;
+}
+
+/* The run's cancel flag, as bs_run reports it. */
+static int run_cancelled(const bs_run_hooks *hooks, bs_error *err)
+{
+	if (hooks && hooks->cancel && atomic_load(hooks->cancel))
+		return bs_error_set(err, BS_ERR_CANCELLED, "", "the run was cancelled");
+	return BS_OK;
+}
+
+/*
+ * The run's last part, after the integration ended with rc: the trace and
+ * statistics into out (sim is freed), the window, the noise, the analysis
+ * and the verdict.  On failure out is released.
+ */
+static int run_finish(const bs_scenario *sc, bs_sim *sim, int rc, bs_result *out, bs_error *err)
+{
 	bs_sim_stats(sim, &out->stats);
 	bs_sim_take_trace(sim, &out->trace);
 	bs_sim_free(sim);
@@ -261,6 +271,77 @@ int bs_run(const bs_scenario *sc, const bs_run_hooks *hooks, bs_result *out, bs_
 		out->metrics.response.settled_from = out->metrics.response.settle_estimate = NAN;
 	}
 	bs_caveats_build(&out->caveats, out, NULL, NULL);
+	return BS_OK;
+}
+
+int bs_run(const bs_scenario *sc, const bs_run_hooks *hooks, bs_result *out, bs_error *err)
+{
+	double cpu0 = thread_cpu_seconds();
+	int rc;
+	bs_sim *sim = run_start(sc, out, &rc, err);
+	if (!sim)
+		return rc;
+	double chunk = bs_scenario_duration(sc) / BS_RUN_CHUNKS;
+	while (!bs_sim_done(sim)) {
+		if ((rc = run_cancelled(hooks, err)))
+			break;
+		if ((rc = bs_sim_advance(sim, bs_sim_time(sim) + chunk, err)))
+			break;
+		if (hooks && hooks->progress)
+			hooks->progress(hooks->user, bs_sim_progress(sim));
+	}
+	if ((rc = run_finish(sc, sim, rc, out, err)))
+		return rc;
 	out->cpu_seconds = thread_cpu_seconds() - cpu0;
 	return BS_OK;
+}
+
+int bs_run_group(const bs_scenario *const *sc, int n, const bs_run_hooks *hooks,
+		 bs_result *out, bs_error *err, int *failed)
+{
+	double cpu0 = thread_cpu_seconds();
+	bs_sim *sim[BS_RUN_GROUP_MAX] = { 0 };
+	int rc = BS_OK;
+	*failed = -1;
+	if (n < 1 || n > BS_RUN_GROUP_MAX) {
+		*failed = 0;
+		return bs_error_set(&err[0], BS_ERR_RANGE, "", "a group holds 1 to %d runs (got %d)",
+				    BS_RUN_GROUP_MAX, n);
+	}
+	for (int i = 0; i < n && !rc; i++)
+		if (!(sim[i] = run_start(sc[i], &out[i], &rc, &err[i])))
+			*failed = i;
+	double span = rc ? 0 : bs_scenario_duration(sc[0]), chunk = span / BS_RUN_CHUNKS;
+	while (!rc && !bs_sim_done(sim[0])) {
+		if ((rc = run_cancelled(hooks, &err[0]))) {
+			*failed = 0;
+			break;
+		}
+		if ((rc = bs_sim_advance_group(sim, n, bs_sim_time(sim[0]) + chunk, failed, err)))
+			break;
+		if (hooks && hooks->progress)
+			hooks->progress(hooks->user, bs_sim_progress(sim[0]));
+	}
+	double shared = (thread_cpu_seconds() - cpu0) / n;
+	for (int i = 0; i < n; i++) {
+		if (!sim[i]) {
+			if (i != *failed)
+				memset(&out[i], 0, sizeof out[i]);
+			continue;
+		}
+		double cpu1 = thread_cpu_seconds();
+		int ri = run_finish(sc[i], sim[i], rc ? (i == *failed ? rc : BS_ERR_CANCELLED) : BS_OK,
+				    &out[i], &err[i]);
+		if (ri && !rc) {
+			rc = ri;
+			*failed = i;
+		}
+		if (!ri)
+			out[i].cpu_seconds = shared + thread_cpu_seconds() - cpu1;
+	}
+	if (rc)
+		for (int i = 0; i < n; i++)
+			if (i != *failed)
+				bs_result_done(&out[i]);
+	return rc;
 }

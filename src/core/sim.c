@@ -5,6 +5,7 @@
 #include "sim_internal.h"
 
 #include "bearing_rk4.h"
+#include "bearing_rk4_lanes.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -141,6 +142,50 @@ int bs_sim_advance(bs_sim *sim, double t_stop, bs_error *err)
 		if (bs_sim_diverged(sim->st->y))
 			return bs_sim_diverged_error(sim->st->t, err);
 		sample_step(sim);
+	}
+	return BS_OK;
+}
+
+/* One grid step of sim by the single path (fused or generic), which also
+ * words a divergence. */
+static int single_step(bs_sim *sim, double stop, bs_error *err)
+{
+	double next = bs_stepper_grid_time(sim->st, sim->st->n + 1);
+	return bs_sim_advance(sim, fmin(stop, next), err);
+}
+
+int bs_sim_advance_group(bs_sim *const *sim, int n, double t_stop, int *failed, bs_error *err)
+{
+	int lanes = n > 1 && bs_bearing_rk4_lanes_compatible(sim, n);
+	for (int i = 0; i < n && !lanes; i++) {
+		int rc = bs_sim_advance(sim[i], t_stop, &err[i]);
+		if (rc) {
+			*failed = i;
+			return rc;
+		}
+	}
+	double stop = fmin(t_stop, sim[0]->st->t_end);
+	while (lanes && sim[0]->st->t < stop && !bs_sim_done(sim[0])) {
+		bs_bearing_rk4_lanes_advance(sim, n, stop, (bs_lanes_isa)sim[0]->lanes_isa);
+		if (!(sim[0]->st->t < stop))
+			break;
+		for (int i = 0; i < n; i++) {
+			int rc = single_step(sim[i], stop, &err[i]);
+			if (!rc)
+				continue;
+			/* Report the lowest member that fails, as separate runs would. */
+			*failed = i;
+			for (int j = 0; j < i; j++) {
+				int rj = BS_OK;
+				while (!rj && !bs_sim_done(sim[j]))
+					rj = bs_sim_advance(sim[j], sim[j]->st->t_end, &err[j]);
+				if (rj) {
+					*failed = j;
+					return rj;
+				}
+			}
+			return rc;
+		}
 	}
 	return BS_OK;
 }

@@ -25,6 +25,8 @@ struct bs_sim {
 	double sample_tol;    /* s: a sample this close to a step end is that end */
 	double sample_dt;     /* s, 1 / sample rate */
 	int generic_only;     /* tests: never the fused rk4 kernel (bearing_rk4.h) */
+	int lanes_isa;        /* tests: the lanes kernel's instruction set, as
+			       * bs_lanes_isa (0 = auto); read from a group's first */
 };
 
 /* 1 when the shaft's state s = {x, y, vx, vy} is not finite or has left
@@ -34,6 +36,15 @@ static inline int bs_sim_diverged(const double *s)
 	return !(isfinite(s[0]) && isfinite(s[1]) && isfinite(s[2]) && isfinite(s[3])) ||
 	       fabs(s[0]) > BS_DIVERGED_DISPLACEMENT || fabs(s[1]) > BS_DIVERGED_DISPLACEMENT;
 }
+
+/*
+ * bs_sim_advance for sim[0 .. n-1] (at most BS_LANES_MAX, bearing_rk4_lanes.h),
+ * all started at the same time: side by side in the lanes kernel when they
+ * are compatible, else one after the other.  On failure *failed is the
+ * lowest member that fails (err[*failed] says why), as separate advances
+ * would find it.  Each member ends bit-identical to its own bs_sim_advance.
+ */
+int bs_sim_advance_group(bs_sim *const *sim, int n, double t_stop, int *failed, bs_error *err);
 
 /* Fills err for a solution that diverged at t (s); returns BS_ERR_DIVERGED. */
 int bs_sim_diverged_error(double t, bs_error *err);
