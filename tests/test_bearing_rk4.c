@@ -19,13 +19,7 @@
 static int simulate(const bs_scenario *sc, int generic, double piece, bs_sim **out,
 		    bs_error *err)
 {
-	bs_derived d;
-	bs_error verr;
-	if (bs_scenario_validate(sc, &verr))
-		fail_msg("invalid scenario: %s", verr.msg);
-	assert_int_equal(bs_derive(sc, &d, NULL), BS_OK);
-	bs_sim *sim = bs_sim_new(sc, &d, NULL);
-	assert_non_null(sim);
+	bs_sim *sim = bs_test_sim(sc);
 	sim->generic_only = generic;
 	int rc = BS_OK;
 	while (!bs_sim_done(sim) && rc == BS_OK)

@@ -15,18 +15,6 @@
 #include "core/bearing_rk4_lanes.h"
 #include "core/sim_internal.h"
 
-static bs_sim *make_sim(const bs_scenario *sc)
-{
-	bs_derived d;
-	bs_error err;
-	if (bs_scenario_validate(sc, &err))
-		fail_msg("invalid scenario: %s", err.msg);
-	assert_int_equal(bs_derive(sc, &d, NULL), BS_OK);
-	bs_sim *sim = bs_sim_new(sc, &d, NULL);
-	assert_non_null(sim);
-	return sim;
-}
-
 /* Chaos-ensemble members 0 .. n-1 of base. */
 static void members(const bs_scenario *base, int n, bs_scenario *sc)
 {
@@ -53,9 +41,9 @@ static int check_group(const bs_scenario *base, int n, bs_lanes_isa isa, double 
 	bs_sim *g[BS_LANES_MAX], *a[BS_LANES_MAX];
 	members(base, n, sc);
 	for (int i = 0; i < n; i++) {
-		g[i] = make_sim(&sc[i]);
+		g[i] = bs_test_sim(&sc[i]);
 		g[i]->lanes_isa = isa;
-		a[i] = make_sim(&sc[i]);
+		a[i] = bs_test_sim(&sc[i]);
 	}
 	assert_true(bs_bearing_rk4_lanes_compatible(g, n));
 	bs_error err[BS_LANES_MAX];
@@ -170,19 +158,19 @@ static void incompatible_groups_are_refused(void **state)
 	bs_scenario sc[2];
 	rk4(&sc[0], NULL, NULL);
 	rk4(&sc[1], "load.radial_n=120", NULL);
-	bs_sim *s[2] = { make_sim(&sc[0]), make_sim(&sc[1]) };
+	bs_sim *s[2] = { bs_test_sim(&sc[0]), bs_test_sim(&sc[1]) };
 	assert_false(bs_bearing_rk4_lanes_compatible(s, 2));
 	bs_sim_free(s[1]);
 	rk4(&sc[1], "analysis.sample_rate_hz=50000", NULL);
-	s[1] = make_sim(&sc[1]);
+	s[1] = bs_test_sim(&sc[1]);
 	assert_false(bs_bearing_rk4_lanes_compatible(s, 2));
 	bs_sim_free(s[1]);
 	rk4(&sc[1], "slip.jitter_pct=1", NULL);
-	s[1] = make_sim(&sc[1]);
+	s[1] = bs_test_sim(&sc[1]);
 	assert_false(bs_bearing_rk4_lanes_compatible(s, 2));
 	bs_sim_free(s[1]);
 	rk4(&sc[1], "initial.cage_deg=10", NULL);
-	s[1] = make_sim(&sc[1]);
+	s[1] = bs_test_sim(&sc[1]);
 	assert_false(bs_bearing_rk4_lanes_compatible(s, 2));
 	bs_sim_free(s[1]);
 	bs_sim_free(s[0]);

@@ -41,6 +41,18 @@ void bs_test_scenario(bs_scenario *sc, ...)
 	va_end(ap);
 }
 
+bs_sim *bs_test_sim(const bs_scenario *sc)
+{
+	bs_derived d;
+	bs_error err;
+	if (bs_scenario_validate(sc, &err))
+		fail_msg("invalid scenario: %s", err.msg);
+	assert_int_equal(bs_derive(sc, &d, NULL), BS_OK);
+	bs_sim *sim = bs_sim_new(sc, &d, NULL);
+	assert_non_null(sim);
+	return sim;
+}
+
 void bs_test_run(const bs_scenario *sc, bs_result *r)
 {
 	bs_error err;

@@ -37,6 +37,9 @@ void bs_test_assert_near(double actual, double expected, double abs, const char 
 /* The default scenario with each "key=value" of the NULL-terminated list applied. */
 void bs_test_scenario(bs_scenario *sc, ...);
 
+/* A simulator of sc (validated, derived); fails the test if it cannot be made. */
+bs_sim *bs_test_sim(const bs_scenario *sc);
+
 /* Run sc or fail the test with the error message; caller frees r. */
 void bs_test_run(const bs_scenario *sc, bs_result *r);
 
