@@ -6,6 +6,7 @@
  * with messages naming the variable, column or position.
  */
 #include "bs_test.h"
+#include "bs_mat_test.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -13,7 +14,6 @@
 #include <string.h>
 #include <unistd.h>
 
-#include <matio.h>
 #include <sndfile.h>
 
 #include "io/signal_analyze.h"
@@ -155,29 +155,14 @@ static void write_sound(const char *path, int format, const double *x, size_t n,
 static void expect_refused(const char *path, const bs_signal_request *rq, int status,
 			   const char *frag1, const char *frag2);
 
-/* x as X130_DE_time, with X130RPM, in a MAT file of version ver (libmatio). */
-static void write_mat(const char *path, enum mat_ft ver, double *x, size_t n)
-{
-	mat_t *mat = Mat_CreateVer(path, NULL, ver);
-	assert_non_null(mat);
-	size_t dims[2] = { n, 1 }, one[2] = { 1, 1 };
-	double rpm = 1796;
-	matvar_t *v = Mat_VarCreate("X130_DE_time", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, x, 0);
-	matvar_t *r = Mat_VarCreate("X130RPM", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, one, &rpm, 0);
-	assert_int_equal(Mat_VarWrite(mat, v, MAT_COMPRESSION_NONE), 0);
-	assert_int_equal(Mat_VarWrite(mat, r, MAT_COMPRESSION_NONE), 0);
-	Mat_VarFree(v);
-	Mat_VarFree(r);
-	Mat_Close(mat);
-}
-
 static void every_mat_version(void **state)
 {
 	(void)state;
 	size_t n;
 	double *x = read_all(excerpt("130"), &n);
-	write_mat(tmp_path("v73.mat"), MAT_FT_MAT73, x, n); /* HDF5: Debian's libmatio has it */
-	write_mat(tmp_path("v4.mat"), MAT_FT_MAT4, x, n);
+	/* HDF5: Debian's libmatio has it */
+	bs_test_write_mat(tmp_path("v73.mat"), MAT_FT_MAT73, MAT_COMPRESSION_NONE, x, n);
+	bs_test_write_mat(tmp_path("v4.mat"), MAT_FT_MAT4, MAT_COMPRESSION_NONE, x, n);
 	bs_measured_opts o;
 	cwru_opts(&o);
 	bs_measured ref, me;

@@ -7,6 +7,7 @@
  * compressed, v7.3) pass and read as before.
  */
 #include "bs_test.h"
+#include "bs_mat_test.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -16,7 +17,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <matio.h>
 #include <zlib.h>
 
 #include "io/signal_mat_screen.h"
@@ -216,25 +216,6 @@ static void dimensions_beyond_data(void **state)
 	refused(save(&f, "cell.mat"), BS_ERR_IO, "\"c\"", "cells of at least 8 bytes");
 }
 
-/* A v5 file libmatio writes, compressed or not, with the given vector. */
-static void write_mat(const char *path, enum mat_ft ver, enum matio_compression z,
-		      const double *x, size_t n)
-{
-	mat_t *mat = Mat_CreateVer(path, NULL, ver);
-	assert_non_null(mat);
-	size_t dims[2] = { n, 1 }, one[2] = { 1, 1 };
-	double rpm = 1796;
-	matvar_t *v = Mat_VarCreate("X130_DE_time", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
-				    (void *)x, MAT_F_DONT_COPY_DATA);
-	matvar_t *r = Mat_VarCreate("X130RPM", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, one, &rpm,
-				    MAT_F_DONT_COPY_DATA);
-	assert_int_equal(Mat_VarWrite(mat, v, z), 0);
-	assert_int_equal(Mat_VarWrite(mat, r, z), 0);
-	Mat_VarFree(v);
-	Mat_VarFree(r);
-	Mat_Close(mat);
-}
-
 static void compressed_claims(void **state)
 {
 	(void)state;
@@ -267,7 +248,7 @@ static void compressed_claims(void **state)
 	double *zero = calloc(n, sizeof *zero);
 	assert_non_null(zero);
 	const char *path = bs_test_tmp_path("z_zeros.mat");
-	write_mat(path, MAT_FT_MAT5, MAT_COMPRESSION_ZLIB, zero, n);
+	bs_test_write_mat(path, MAT_FT_MAT5, MAT_COMPRESSION_ZLIB, zero, n);
 	free(zero);
 	passes(path);
 	bs_error err;
@@ -363,7 +344,7 @@ static void real_files_pass(void **state)
 	};
 	for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++) {
 		const char *path = bs_test_tmp_path(kinds[i].name);
-		write_mat(path, kinds[i].ver, kinds[i].z, x, n);
+		bs_test_write_mat(path, kinds[i].ver, kinds[i].z, x, n);
 		passes(path);
 		reads_exactly(path, x, n);
 	}
