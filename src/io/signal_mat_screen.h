@@ -10,11 +10,13 @@
  *   v5 (128-byte header, version 0x0100, either byte order): every top-level
  *     element's byte count must fit in the bytes after its tag.  For a
  *     matrix, the dimensions times the size of the type its data is stored
- *     as must fit in its data sub-element (a cell needs an 8-byte tag per
- *     cell, a struct one per field and element).  A compressed element's
- *     first bytes are inflated to read the same headers; what they claim must
- *     fit in DEFLATE_MAX_RATIO times the compressed size.  Every numeric
- *     matrix, once read as its class, must fit in max_bytes.
+ *     as must fit in its data sub-element (a cell or function-handle array
+ *     needs an 8-byte tag per element, a struct one per field and element).
+ *     The parts are found where libmatio looks for them (mat5.c).  A
+ *     compressed element's first bytes are inflated to read the same
+ *     headers; what they claim must fit in BS_MAT_DEFLATE_MAX_RATIO times the
+ *     compressed size.  Every numeric matrix, once read as its class, must
+ *     fit in max_bytes.
  *   v4: each matrix's rows x columns x precision must fit in the file.
  *   v7.3 (HDF5) and anything else: passed on unchecked (libhdf5 checks its
  *     own structure; libmatio refuses what it does not know).
@@ -30,7 +32,7 @@
 
 #include "bearingsim/status.h"
 
-/* Deflate's largest expansion: 258 bytes from one 2-bit code, 1032:1. */
+/* Deflate's largest expansion (zlib's FAQ): a 258-byte match in 2 bits at best, 1032:1. */
 #define BS_MAT_DEFLATE_MAX_RATIO 1032
 
 /*
@@ -39,8 +41,10 @@
  * BS_OK when nothing is claimed beyond what the file holds; otherwise
  * BS_ERR_IO (a size the file cannot hold: truncated or damaged, the
  * message names the element or variable, its declared size and the
- * file's), BS_ERR_RANGE (a variable over max_bytes) or BS_ERR_NOMEM, with
- * err filled.  Reads at most a few KiB; allocates a few KiB.
+ * file's), BS_ERR_RANGE (a variable over max_bytes), BS_ERR_PARSE (headers
+ * longer than the screen reads: over 100 dimensions or a name of hundreds
+ * of characters) or BS_ERR_NOMEM, with err filled.  Reads 520 bytes per
+ * element (up to 64 KiB of a compressed one); allocates only zlib's state.
  */
 int bs_mat_screen(const char *path, size_t max_bytes, bs_error *err);
 
