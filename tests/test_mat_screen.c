@@ -325,11 +325,22 @@ static void reads_exactly(const char *path, const double *x, size_t n)
 static void real_files_pass(void **state)
 {
 	(void)state;
+	/* The CWRU records pass and read as libmatio alone reads them. */
 	static const char *const records[] = { "097", "130", "169" };
-	char rel[64];
+	char rel[64], var[32];
 	for (int i = 0; i < 3; i++) {
 		snprintf(rel, sizeof rel, "tests/data/cwru%s_de_1s.mat", records[i]);
-		passes(bs_test_src_path(rel));
+		snprintf(var, sizeof var, "X%s_DE_time", records[i]);
+		const char *path = bs_test_src_path(rel);
+		passes(path);
+		mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
+		assert_non_null(mat);
+		matvar_t *v = Mat_VarRead(mat, var);
+		assert_non_null(v);
+		assert_int_equal(v->class_type, MAT_C_DOUBLE);
+		reads_exactly(path, v->data, v->nbytes / sizeof(double));
+		Mat_VarFree(v);
+		Mat_Close(mat);
 	}
 	size_t n = 12000;
 	double *x = malloc(n * sizeof *x);
