@@ -32,7 +32,11 @@ SOMAJOR := $(call version_part,MAJOR)
 WARN    := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
            -Wpointer-arith -Wformat=2 -Wundef
 OPT     ?= -O2 -g
-BASE_CFLAGS := -std=c11 -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=600 $(OPT) $(WARN) -Iinclude -Isrc -MMD -MP
+# -ffp-contract=off: a multiply and an add stay two roundings even where the
+# target has fused multiply-add (-march=native, the AVX-512 lanes), so the
+# fused kernels stay bit-identical to the generic path on any machine.
+BASE_CFLAGS := -std=c11 -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=600 $(OPT) $(WARN) -ffp-contract=off \
+	-Iinclude -Isrc -MMD -MP
 ifneq ($(WERROR),)
 BASE_CFLAGS += -Werror
 endif

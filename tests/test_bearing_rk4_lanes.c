@@ -96,12 +96,16 @@ static int check_group(const bs_scenario *base, int n, bs_lanes_isa isa, double 
 	return rc;
 }
 
+/* Every instruction set this processor has; groups wider than a loop go in several. */
 static void both_isas(const bs_scenario *sc, int n, double piece)
 {
-	int failed;
-	assert_int_equal(check_group(sc, n, BS_LANES_PORTABLE, piece, &failed), BS_OK);
-	if (bs_lanes_isa_chosen() == BS_LANES_AVX2)
-		assert_int_equal(check_group(sc, n, BS_LANES_AVX2, piece, &failed), BS_OK);
+	static const bs_lanes_isa isa[] = { BS_LANES_PORTABLE, BS_LANES_AVX2, BS_LANES_AVX512,
+					    BS_LANES_SINGLE };
+	for (size_t k = 0; k < sizeof isa / sizeof isa[0]; k++) {
+		int failed;
+		if (bs_lanes_isa_available(isa[k]))
+			assert_int_equal(check_group(sc, n, isa[k], piece, &failed), BS_OK);
+	}
 }
 
 static void rk4(bs_scenario *sc, const char *a, const char *b)
@@ -118,6 +122,7 @@ static void paper_case_in_lanes(void **state)
 	for (int n = 1; n <= BS_LANES_MAX; n++)
 		both_isas(&sc, n, INFINITY);
 	both_isas(&sc, 3, 0.0012345); /* advances that end between grid points */
+	both_isas(&sc, 7, 0.0012345);
 }
 
 static void shapes_and_locations_in_lanes(void **state)
@@ -125,7 +130,7 @@ static void shapes_and_locations_in_lanes(void **state)
 	(void)state;
 	bs_scenario sc;
 	rk4(&sc, "defect.shape=rectangular", "defect.length_mm=2");
-	both_isas(&sc, 4, INFINITY);
+	both_isas(&sc, BS_LANES_MAX, INFINITY);
 	rk4(&sc, "defect.location=inner", NULL);
 	both_isas(&sc, 4, INFINITY);
 	rk4(&sc, "defect.location=ball", "defect.length_mm=1");
@@ -149,6 +154,8 @@ static void divergence_names_the_lowest_member(void **state)
 			 "analysis.window_start_s=0.1", NULL);
 	int failed;
 	assert_int_equal(check_group(&sc, 4, BS_LANES_PORTABLE, INFINITY, &failed),
+			 BS_ERR_DIVERGED);
+	assert_int_equal(check_group(&sc, 6, bs_lanes_isa_chosen(), INFINITY, &failed),
 			 BS_ERR_DIVERGED);
 }
 
@@ -184,11 +191,14 @@ static void run_group_is_bs_run(void **state)
 	const bs_scenario *each[BS_RUN_GROUP_MAX];
 	rk4(&base, NULL, NULL);
 	members(&base, BS_RUN_GROUP_MAX, sc);
-	sc[3].load.radial = 150; /* one incompatible member: the group runs them in turn */
-	for (int pass = 0; pass < 2; pass++) {
+	bs_scenario normal = sc[3];
+	bs_scenario odd = sc[3];
+	odd.load.radial = 150; /* one incompatible member: the group runs them in turn */
+	for (int pass = 0; pass < 3; pass++) {
+		sc[3] = pass == 0 ? odd : normal;
 		for (int i = 0; i < BS_RUN_GROUP_MAX; i++)
 			each[i] = &sc[i];
-		int n = pass ? 3 : 4;
+		int n = pass == 1 ? 3 : BS_RUN_GROUP_MAX;
 		bs_result g[BS_RUN_GROUP_MAX];
 		bs_error err[BS_RUN_GROUP_MAX];
 		int failed;

@@ -82,7 +82,7 @@ int bs_run(const bs_scenario *sc, const bs_run_hooks *hooks, bs_result *out,
 	   bs_error *err);
 
 /* The most runs bs_run_group integrates side by side. */
-#define BS_RUN_GROUP_MAX 4
+#define BS_RUN_GROUP_MAX 8
 
 /*
  * bs_run for n (1 .. BS_RUN_GROUP_MAX) scenarios at once: out[i] and err[i]

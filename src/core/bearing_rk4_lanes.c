@@ -2,7 +2,10 @@
  * bearing_rk4_lanes.c - the fused rk4 kernel over several members at once
  * (bearing_rk4_lanes.h).  The loop itself is bearing_rk4_lanes_body.h,
  * included once for AVX2 (4 lanes in a 256-bit register) and once for the
- * portable fallback; this file holds what both share.  No fused
+ * portable reference; this file holds what they share.  The helpers the
+ * loop calls are forced inline: a call from AVX code into code compiled
+ * for SSE costs a state transition on every one of its instructions, and
+ * made the lanes slower than one member at a time.  No fused
  * multiply-add is enabled for either, as for the single kernel: a fused
  * operation rounds once where the single kernel rounds twice.
  */
@@ -18,7 +21,7 @@
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
-#define BS_HAVE_AVX2_LANES 1
+#define BS_HAVE_X86_LANES 1
 #endif
 
 /* A table and each ball's offset in eq. (6): the clearance, plus the drop
@@ -38,7 +41,7 @@ static void lane_table_init(const bs_model *m, lane_table *lt, double *clear)
 	lt->clear = clear;
 }
 
-static void lane_offsets(const bs_model *m, const bs_balls *b, lane_table *lt)
+static inline __attribute__((always_inline)) void lane_offsets(const bs_model *m, const bs_balls *b, lane_table *lt)
 {
 	uint64_t per = b->in_defect;
 	lt->b = b;
@@ -53,7 +56,7 @@ static void lane_offsets(const bs_model *m, const bs_balls *b, lane_table *lt)
 }
 
 /* Every member at the same grid step, able to start the fused kernel there. */
-static int lanes_can_start(bs_sim *const *sim, int n, double stop)
+static inline __attribute__((always_inline)) int lanes_can_start(bs_sim *const *sim, int n, double stop)
 {
 	const bs_stepper *lead = sim[0]->st;
 	for (int l = 0; l < n; l++) {
@@ -67,7 +70,7 @@ static int lanes_can_start(bs_sim *const *sim, int n, double stop)
 }
 
 /* 1 when trace sample k lies inside the step ending at t1, not on its end. */
-static int sample_inside(const bs_sim *sim, size_t k, double t1)
+static inline __attribute__((always_inline)) int sample_inside(const bs_sim *sim, size_t k, double t1)
 {
 	if (k >= sim->tr.n)
 		return 0;
@@ -75,7 +78,7 @@ static int sample_inside(const bs_sim *sim, size_t k, double t1)
 	return ts <= t1 + sim->sample_tol && fabs(ts - t1) > sim->sample_tol;
 }
 
-static int any_diverged(double s[4][BS_LANES_MAX], int n)
+static inline __attribute__((always_inline)) int any_diverged(double s[4][BS_LANES_MAX], int n)
 {
 	for (int l = 0; l < n; l++) {
 		double one[4] = { s[0][l], s[1][l], s[2][l], s[3][l] };
@@ -86,7 +89,7 @@ static int any_diverged(double s[4][BS_LANES_MAX], int n)
 }
 
 /* The samples on the step end t1 into each member's trace; the next k. */
-static size_t store_samples(bs_sim *const *sim, int n, size_t k, double t1,
+static inline __attribute__((always_inline)) size_t store_samples(bs_sim *const *sim, int n, size_t k, double t1,
 			    double s[4][BS_LANES_MAX], double f[4][BS_LANES_MAX])
 {
 	const bs_sim *lead = sim[0];
@@ -94,17 +97,21 @@ static size_t store_samples(bs_sim *const *sim, int n, size_t k, double t1,
 		double ts = lead->tr.t0 + (double)k * lead->sample_dt;
 		if (ts > t1 + lead->sample_tol)
 			break;
-		for (int l = 0; l < n; l++) {
-			double one_s[4] = { s[0][l], s[1][l], s[2][l], s[3][l] };
-			double one_f[4] = { f[0][l], f[1][l], f[2][l], f[3][l] };
-			bs_sim_store_shaft(&sim[l]->tr, k, one_s, one_f);
+		for (int l = 0; l < n; l++) { /* bs_sim_store_shaft, lane by lane */
+			bs_trace *tr = &sim[l]->tr;
+			tr->x[k] = s[0][l];
+			tr->y[k] = s[1][l];
+			tr->vx[k] = s[2][l];
+			tr->vy[k] = s[3][l];
+			tr->ax[k] = f[2][l];
+			tr->ay[k] = f[3][l];
 		}
 	}
 	return k;
 }
 
 /* Each member's stepper and tables as bs_bearing_rk4_advance leaves them. */
-static void hand_back(bs_sim *const *sim, int n, double t_prev, double t0, long step, size_t k,
+static inline __attribute__((always_inline)) void hand_back(bs_sim *const *sim, int n, double t_prev, double t0, long step, size_t k,
 		      const bs_balls *b0, double ps[4][BS_LANES_MAX], double pf[4][BS_LANES_MAX],
 		      double cs[4][BS_LANES_MAX], double cf[4][BS_LANES_MAX])
 {
@@ -128,13 +135,14 @@ static void hand_back(bs_sim *const *sim, int n, double t_prev, double t0, long 
 }
 
 /* The portable lanes: a struct of doubles, each operation lane by lane. */
-typedef struct { double v[BS_LANES_MAX]; } lanes_portable;
+#define PORTABLE_W 4
+typedef struct { double v[PORTABLE_W]; } lanes_portable;
 
 #define PORTABLE_OP(name, expr)                                                    \
 	static inline lanes_portable name(lanes_portable a, lanes_portable b)      \
 	{                                                                          \
 		lanes_portable r;                                                  \
-		for (int l = 0; l < BS_LANES_MAX; l++)                             \
+		for (int l = 0; l < PORTABLE_W; l++)                             \
 			r.v[l] = (expr);                                           \
 		return r;                                                          \
 	}
@@ -146,21 +154,21 @@ PORTABLE_OP(p_mul, a.v[l] * b.v[l])
 static inline lanes_portable p_set1(double x)
 {
 	lanes_portable r;
-	for (int l = 0; l < BS_LANES_MAX; l++)
+	for (int l = 0; l < PORTABLE_W; l++)
 		r.v[l] = x;
 	return r;
 }
 
 static inline lanes_portable p_max0(lanes_portable a)
 {
-	for (int l = 0; l < BS_LANES_MAX; l++)
+	for (int l = 0; l < PORTABLE_W; l++)
 		a.v[l] = a.v[l] > 0 ? a.v[l] : 0.0; /* _mm_max_pd(a, 0): 0 unless a > 0 */
 	return a;
 }
 
 static inline lanes_portable p_sqrt(lanes_portable a)
 {
-	for (int l = 0; l < BS_LANES_MAX; l++)
+	for (int l = 0; l < PORTABLE_W; l++)
 		a.v[l] = sqrt(a.v[l]);
 	return a;
 }
@@ -175,12 +183,13 @@ static inline lanes_portable p_load(const double *in)
 static inline int p_any_gt0(lanes_portable a)
 {
 	int any = 0;
-	for (int l = 0; l < BS_LANES_MAX; l++)
+	for (int l = 0; l < PORTABLE_W; l++)
 		any |= a.v[l] > 0;
 	return any;
 }
 
 #define V lanes_portable
+#define LANES_W PORTABLE_W
 #define LANES_FN advance_portable
 #define LANES_DERIV deriv_portable
 #define LANES_ATTR
@@ -195,6 +204,7 @@ static inline int p_any_gt0(lanes_portable a)
 #define V_PUT(in) p_load(in)
 #include "bearing_rk4_lanes_body.h"
 #undef V
+#undef LANES_W
 #undef LANES_FN
 #undef LANES_DERIV
 #undef LANES_ATTR
@@ -208,9 +218,10 @@ static inline int p_any_gt0(lanes_portable a)
 #undef V_GET
 #undef V_PUT
 
-#ifdef BS_HAVE_AVX2_LANES
+#ifdef BS_HAVE_X86_LANES
 /* AVX2 without FMA: the same roundings as the single kernel's SSE2. */
 #define V __m256d
+#define LANES_W 4
 #define LANES_FN advance_avx2
 #define LANES_DERIV deriv_avx2
 #define LANES_ATTR __attribute__((target("avx2")))
@@ -224,15 +235,80 @@ static inline int p_any_gt0(lanes_portable a)
 #define V_GET(v, out) _mm256_storeu_pd((out), (v))
 #define V_PUT(in) _mm256_loadu_pd(in)
 #include "bearing_rk4_lanes_body.h"
+#undef V
+#undef LANES_W
+#undef LANES_FN
+#undef LANES_DERIV
+#undef LANES_ATTR
+#undef V_SET1
+#undef V_ADD
+#undef V_SUB
+#undef V_MUL
+#undef V_MAX0
+#undef V_SQRT
+#undef V_ANY_GT0
+#undef V_GET
+#undef V_PUT
+
+/* AVX-512F has fused multiply-add; -ffp-contract=off (Makefile) keeps it out. */
+#define V __m512d
+#define LANES_W 8
+#define LANES_FN advance_avx512
+#define LANES_DERIV deriv_avx512
+#define LANES_ATTR __attribute__((target("avx512f")))
+#define V_SET1(x) _mm512_set1_pd(x)
+#define V_ADD(a, b) _mm512_add_pd((a), (b))
+#define V_SUB(a, b) _mm512_sub_pd((a), (b))
+#define V_MUL(a, b) _mm512_mul_pd((a), (b))
+#define V_MAX0(a) _mm512_max_pd((a), _mm512_setzero_pd())
+#define V_SQRT(a) _mm512_sqrt_pd(a)
+#define V_ANY_GT0(a) (_mm512_cmp_pd_mask((a), _mm512_setzero_pd(), _CMP_GT_OQ) != 0)
+#define V_GET(v, out) _mm512_storeu_pd((out), (v))
+#define V_PUT(in) _mm512_loadu_pd(in)
+#include "bearing_rk4_lanes_body.h"
 #endif
+
+int bs_lanes_isa_available(bs_lanes_isa isa)
+{
+	switch (isa) {
+	case BS_LANES_AUTO:
+	case BS_LANES_PORTABLE:
+	case BS_LANES_SINGLE:
+		return 1;
+#ifdef BS_HAVE_X86_LANES
+	case BS_LANES_AVX2:
+		return __builtin_cpu_supports("avx2");
+	case BS_LANES_AVX512:
+		return __builtin_cpu_supports("avx512f");
+#endif
+	default:
+		return 0;
+	}
+}
 
 bs_lanes_isa bs_lanes_isa_chosen(void)
 {
-#ifdef BS_HAVE_AVX2_LANES
-	if (__builtin_cpu_supports("avx2"))
+	if (bs_lanes_isa_available(BS_LANES_AVX512))
+		return BS_LANES_AVX512;
+	if (bs_lanes_isa_available(BS_LANES_AVX2))
 		return BS_LANES_AVX2;
-#endif
-	return BS_LANES_PORTABLE;
+	return BS_LANES_SINGLE;
+}
+
+int bs_lanes_width(bs_lanes_isa isa)
+{
+	if (isa == BS_LANES_AUTO)
+		isa = bs_lanes_isa_chosen();
+	return isa == BS_LANES_AVX512 ? 8 : isa == BS_LANES_AVX2 ? 4
+	       : isa == BS_LANES_PORTABLE ? PORTABLE_W : 1;
+}
+
+const char *bs_lanes_isa_name(bs_lanes_isa isa)
+{
+	if (isa == BS_LANES_AUTO)
+		isa = bs_lanes_isa_chosen();
+	return isa == BS_LANES_AVX512 ? "avx512" : isa == BS_LANES_AVX2 ? "avx2"
+	       : isa == BS_LANES_PORTABLE ? "portable" : "single";
 }
 
 /* The model fields the kernel reads, compared one by one (no padding). */
@@ -286,7 +362,11 @@ long bs_bearing_rk4_lanes_advance(bs_sim *const *sim, int n, double stop, bs_lan
 {
 	if (isa == BS_LANES_AUTO)
 		isa = bs_lanes_isa_chosen();
-#ifdef BS_HAVE_AVX2_LANES
+	if (n > bs_lanes_width(isa) || !bs_lanes_isa_available(isa) || isa == BS_LANES_SINGLE)
+		return 0;
+#ifdef BS_HAVE_X86_LANES
+	if (isa == BS_LANES_AVX512)
+		return advance_avx512(sim, n, stop);
 	if (isa == BS_LANES_AVX2)
 		return advance_avx2(sim, n, stop);
 #endif

@@ -1,14 +1,14 @@
 /*
  * bearing_rk4_lanes_body.h - the lanes kernel's loop (bearing_rk4_lanes.h),
- * written once over a vector type of BS_LANES_MAX doubles and included by
+ * written once over a vector type of LANES_W doubles and included by
  * bearing_rk4_lanes.c for each instruction set, with these defined:
- *   V                the vector type;  LANES_FN, LANES_DERIV the names of
- *                    the loop and of its derivative;
+ *   V                the vector type, of LANES_W doubles;  LANES_FN,
+ *                    LANES_DERIV the names of the loop and of its derivative;
  *   LANES_ATTR       attributes of the function (its target);
  *   V_SET1(x), V_ADD(a, b), V_SUB(a, b), V_MUL(a, b), V_MAX0(a) (max(a, 0)
  *   as _mm_max_pd(a, 0) has it), V_SQRT(a), V_ANY_GT0(a) (any lane > 0),
- *   V_GET(v, out) (the lanes into double out[BS_LANES_MAX]) and
- *   V_PUT(in) (a vector from double in[BS_LANES_MAX]).
+ *   V_GET(v, out) (the lanes into double out[LANES_W]) and
+ *   V_PUT(in) (a vector from double in[LANES_W]).
  * Every operation is the one bs_model_deriv_inline and
  * bs_bearing_rk4_advance do for a single member, in the same order.
  */
@@ -60,11 +60,16 @@ static LANES_ATTR long LANES_FN(bs_sim *const *sim, int n, double stop)
 	lane_table_init(m, &lm, clear);
 	lane_table_init(m, &l1, clear);
 
-	/* Lane l holds member l; the spare lanes repeat member 0. */
-	V s0[4], f0[4], sp[4], fp[4], s1[4], f1[4], y[4], k2[4], k3[4], k4[4];
+	/* Lane l holds member l; the spare lanes repeat member 0.  The states
+	 * and derivatives at the previous, current and next step ends rotate
+	 * through three buffers: a vector copied through memory would wait on
+	 * store forwarding. */
+	V sbuf[3][4], fbuf[3][4], y[4], k2[4], k3[4], k4[4];
+	V *sp = sbuf[0], *s0 = sbuf[1], *s1 = sbuf[2];
+	V *fp = fbuf[0], *f0 = fbuf[1], *f1 = fbuf[2];
 	for (int j = 0; j < 4; j++) {
 		double a[BS_LANES_MAX], c[BS_LANES_MAX];
-		for (int l = 0; l < BS_LANES_MAX; l++) {
+		for (int l = 0; l < LANES_W; l++) {
 			const bs_stepper *st = sim[l < n ? l : 0]->st;
 			a[l] = st->y[j];
 			c[l] = st->f[j];
@@ -116,12 +121,14 @@ static LANES_ATTR long LANES_FN(bs_sim *const *sim, int n, double stop)
 		k = store_samples(sim, n, k, t1, out_s, out_f);
 		t_prev = t0;
 		t0 = t1;
-		for (int j = 0; j < 4; j++) {
-			sp[j] = s0[j];
-			fp[j] = f0[j];
-			s0[j] = s1[j];
-			f0[j] = f1[j];
-		}
+		V *sw = sp;
+		sp = s0;
+		s0 = s1;
+		s1 = sw;
+		sw = fp;
+		fp = f0;
+		f0 = f1;
+		f1 = sw;
 		bs_balls *spare = b0;
 		b0 = b1;
 		b1 = spare;

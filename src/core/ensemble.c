@@ -386,7 +386,7 @@ static void run_members(void *user, size_t group, int worker)
 	int count = n - first < p->group_size ? n - first : p->group_size;
 	bs_run_hooks rh = { .progress = member_progress, .user = p, .cancel = &p->stop };
 	bs_scenario sc[BS_RUN_GROUP_MAX];
-	const bs_scenario *each[BS_RUN_GROUP_MAX];
+	const bs_scenario *each[BS_RUN_GROUP_MAX] = { 0 };
 	for (int i = 0; i < count; i++) {
 		bs_ensemble_member(p->sc, p->opts, first + i, &sc[i]);
 		p->out->initial[first + i] = sc[i].initial;

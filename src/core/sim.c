@@ -154,38 +154,54 @@ static int single_step(bs_sim *sim, double stop, bs_error *err)
 	return bs_sim_advance(sim, fmin(stop, next), err);
 }
 
-int bs_sim_advance_group(bs_sim *const *sim, int n, double t_stop, int *failed, bs_error *err)
+/* sim[0 .. n-1], compatible and at most one loop of isa wide, side by side
+ * to t_stop; on failure *lane is the member whose single step failed. */
+static int advance_lockstep(bs_sim *const *sim, int n, double t_stop, bs_lanes_isa isa,
+			    int *lane, bs_error *err)
 {
-	int lanes = n > 1 && bs_bearing_rk4_lanes_compatible(sim, n);
-	for (int i = 0; i < n && !lanes; i++) {
-		int rc = bs_sim_advance(sim[i], t_stop, &err[i]);
-		if (rc) {
-			*failed = i;
-			return rc;
-		}
-	}
+	*lane = 0;
+	if (n == 1) /* the single kernel, without a call per step */
+		return bs_sim_advance(sim[0], t_stop, err);
 	double stop = fmin(t_stop, sim[0]->st->t_end);
-	while (lanes && sim[0]->st->t < stop && !bs_sim_done(sim[0])) {
-		bs_bearing_rk4_lanes_advance(sim, n, stop, (bs_lanes_isa)sim[0]->lanes_isa);
+	while (sim[0]->st->t < stop && !bs_sim_done(sim[0])) {
+		bs_bearing_rk4_lanes_advance(sim, n, stop, isa);
 		if (!(sim[0]->st->t < stop))
 			break;
 		for (int i = 0; i < n; i++) {
 			int rc = single_step(sim[i], stop, &err[i]);
-			if (!rc)
-				continue;
-			/* Report the lowest member that fails, as separate runs would. */
-			*failed = i;
-			for (int j = 0; j < i; j++) {
-				int rj = BS_OK;
-				while (!rj && !bs_sim_done(sim[j]))
-					rj = bs_sim_advance(sim[j], sim[j]->st->t_end, &err[j]);
-				if (rj) {
-					*failed = j;
-					return rj;
-				}
+			if (rc) {
+				*lane = i;
+				return rc;
 			}
-			return rc;
 		}
+	}
+	return BS_OK;
+}
+
+int bs_sim_advance_group(bs_sim *const *sim, int n, double t_stop, int *failed, bs_error *err)
+{
+	bs_lanes_isa isa = sim[0]->lanes_isa ? (bs_lanes_isa)sim[0]->lanes_isa
+					     : bs_lanes_isa_chosen();
+	int width = n > 1 && bs_bearing_rk4_lanes_compatible(sim, n) ? bs_lanes_width(isa) : 1;
+	int lanes = width > 1;
+	for (int first = 0; first < n; first += width) {
+		int count = n - first < width ? n - first : width, lane = 0;
+		int rc = lanes ? advance_lockstep(sim + first, count, t_stop, isa, &lane, err + first)
+			       : bs_sim_advance(sim[first], t_stop, &err[first]);
+		if (!rc)
+			continue;
+		/* Report the lowest member that fails, as separate runs would. */
+		*failed = first + lane;
+		for (int j = 0; j < *failed; j++) {
+			int rj = BS_OK;
+			while (!rj && !bs_sim_done(sim[j]))
+				rj = bs_sim_advance(sim[j], sim[j]->st->t_end, &err[j]);
+			if (rj) {
+				*failed = j;
+				return rj;
+			}
+		}
+		return rc;
 	}
 	return BS_OK;
 }
