@@ -523,6 +523,39 @@ static void test_cancel_and_errors(void **state)
 	bs_ensemble_done(&e);
 }
 
+/* A nominal run handed in is member 0: the same members, stats and verdict. */
+static void test_nominal_is_member_0(void **state)
+{
+	(void)state;
+	bs_scenario sc;
+	shortened(&sc, BS_DEFECT_HALFSINE, 0.5, 0.2);
+	sc.solver.method = BS_METHOD_RK4;
+	bs_result r;
+	bs_error err;
+	assert_int_equal(bs_run(&sc, NULL, &r, &err), BS_OK);
+	bs_ensemble_opts o;
+	bs_ensemble_opts_default(&o);
+	o.members = 6;
+	o.jobs = 2;
+	bs_ensemble a, b;
+	assert_int_equal(bs_ensemble_run(&sc, &o, NULL, &a, &err), BS_OK);
+	o.nominal = &r;
+	assert_int_equal(bs_ensemble_run(&sc, &o, NULL, &b, &err), BS_OK);
+	for (int i = 0; i < o.members; i++) {
+		assert_memory_equal(&a.member[i], &b.member[i], sizeof a.member[i]);
+		assert_memory_equal(&a.initial[i], &b.initial[i], sizeof a.initial[i]);
+		assert_int_equal(a.seed[i], b.seed[i]);
+		assert_int_equal(a.stats[i].steps, b.stats[i].steps);
+	}
+	assert_int_equal(a.sensitive, b.sensitive);
+	assert_int_equal(a.caveats.n, b.caveats.n);
+	for (int k = 0; k < a.caveats.n; k++)
+		assert_string_equal(a.caveats.item[k].message, b.caveats.item[k].message);
+	bs_ensemble_done(&a);
+	bs_ensemble_done(&b);
+	bs_result_done(&r);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -539,6 +572,7 @@ int main(void)
 		cmocka_unit_test(test_member_seeds),
 		cmocka_unit_test(test_random_parts_sampled),
 		cmocka_unit_test(test_cancel_and_errors),
+		cmocka_unit_test(test_nominal_is_member_0),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -78,9 +78,13 @@ typedef struct bs_ensemble_opts {
 	double perturbation;  /* relative size eps, >= 0 (0: identical members) */
 	uint64_t seed;        /* generator key */
 	int jobs;             /* worker threads; <= 0: all online cores */
+	/* NULL, or bs_run's result for the very scenario of the ensemble
+	 * (borrowed): it is member 0, the unperturbed one, and is not run again
+	 * (the ensemble's cpu_seconds then leaves it out). */
+	const struct bs_result *nominal;
 } bs_ensemble_opts;
 
-/* chaos, members = 1, perturbation 1e-10, the default seed, jobs = 0. */
+/* chaos, members = 1, perturbation 1e-10, the default seed, jobs = 0, no nominal. */
 void bs_ensemble_opts_default(bs_ensemble_opts *o);
 
 /* Distribution of one metric over the members, SI units. */

@@ -270,7 +270,7 @@ int bs_cmd_run(int argc, char **argv)
 		return bs_exit_status(rc);
 	}
 	if (bs_cli_trust_wanted(&o.trust) &&
-	    (rc = bs_cli_trust_run(&o.trust, &sc, o.quiet || json_stdout))) {
+	    (rc = bs_cli_trust_run(&o.trust, &sc, &r, o.quiet || json_stdout))) {
 		bs_result_done(&r);
 		return rc;
 	}

@@ -109,7 +109,8 @@ int bs_cli_trust_wanted(const bs_cli_trust *t)
 	return t->members > 0 || t->check_convergence;
 }
 
-int bs_cli_trust_run(bs_cli_trust *t, const bs_scenario *sc, int quiet)
+int bs_cli_trust_run(bs_cli_trust *t, const bs_scenario *sc, const bs_result *nominal,
+		     int quiet)
 {
 	bs_error err;
 	int rc;
@@ -122,6 +123,7 @@ int bs_cli_trust_run(bs_cli_trust *t, const bs_scenario *sc, int quiet)
 		o.kind = t->kind;
 		o.perturbation = t->perturbation;
 		o.jobs = t->jobs;
+		o.nominal = nominal;
 		bs_progress bar;
 		bs_progress_init(&bar, "ensemble", quiet);
 		bs_run_hooks h = { bs_progress_hook, &bar, &bs_interrupted };

@@ -11,7 +11,7 @@
  *
  *     bs_cli_trust t;  bs_cli_trust_init(&t);
  *     ... in the command's bs_cli_spec:  bs_cli_trust_group(&t)
- *     ... after the main run:  rc = bs_cli_trust_run(&t, &sc, quiet);
+ *     ... after the main run r:  rc = bs_cli_trust_run(&t, &sc, &r, quiet);
  *     ... table:               bs_cli_trust_print(stdout, &t, utf8);
  *     ... JSON (inside the top-level object):  bs_cli_trust_json(&j, &t);
  *     bs_cli_trust_done(&t);
@@ -55,10 +55,12 @@ int bs_cli_trust_wanted(const bs_cli_trust *t);
 
 /*
  * Run the ensemble and/or the convergence check for sc, with a progress bar
+ * (nominal, bs_run's result for sc or NULL, is the ensemble's member 0)
  * on stderr (unless quiet) and Ctrl-C cancelling.  Prints errors to stderr
  * and returns the process exit status (0 on success).
  */
-int bs_cli_trust_run(bs_cli_trust *t, const bs_scenario *sc, int quiet);
+int bs_cli_trust_run(bs_cli_trust *t, const bs_scenario *sc, const bs_result *nominal,
+		     int quiet);
 
 /* The ensemble and convergence tables, with their plain-words verdicts. */
 void bs_cli_trust_print(FILE *fp, const bs_cli_trust *t, int utf8);

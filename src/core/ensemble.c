@@ -93,6 +93,7 @@ void bs_ensemble_opts_default(bs_ensemble_opts *o)
 	o->perturbation = BS_ENSEMBLE_DEFAULT_PERTURBATION;
 	o->seed = BS_ENSEMBLE_DEFAULT_SEED;
 	o->jobs = 0;
+	o->nominal = NULL;
 }
 
 int bs_ensemble_default_jobs(void)
@@ -349,6 +350,7 @@ typedef struct pool {
 	double cpu;
 	bs_result nominal;     /* member 0, kept for the verdict (trace included) */
 	int group_size;        /* members per bs_run_group: 1 .. BS_RUN_GROUP_MAX */
+	int first;             /* the first member to run: 1 when the caller gave member 0 */
 } pool;
 
 /* bs_run's progress hook: forward the caller's cancel flag to the pool. */
@@ -382,7 +384,7 @@ static void run_members(void *user, size_t group, int worker)
 {
 	(void)worker;
 	pool *p = user;
-	int n = p->out->members, first = (int)group * p->group_size;
+	int n = p->out->members, first = p->first + (int)group * p->group_size;
 	int count = n - first < p->group_size ? n - first : p->group_size;
 	bs_run_hooks rh = { .progress = member_progress, .user = p, .cancel = &p->stop };
 	bs_scenario sc[BS_RUN_GROUP_MAX];
@@ -572,13 +574,25 @@ int bs_ensemble_run(const bs_scenario *sc, const bs_ensemble_opts *opts,
 		jobs = n;
 	out->opts.jobs = jobs;
 
+	/* Member 0 is the scenario itself: the caller may have run it. */
+	int first = opts->nominal ? 1 : 0;
+	if (first) {
+		bs_scenario m0;
+		bs_ensemble_member(sc, opts, 0, &m0);
+		out->member[0] = opts->nominal->metrics;
+		out->stats[0] = opts->nominal->stats;
+		out->initial[0] = m0.initial;
+		out->seed[0] = m0.random.seed;
+	}
 	/* Groups enough to keep every job busy, as large as the lanes allow. */
-	int per_job = (n + jobs - 1) / jobs;
+	int per_job = (n - first + jobs - 1) / jobs;
 	pool p = { .sc = sc, .opts = opts, .hooks = hooks, .out = out, .fail_member = -1,
-		   .group_size = per_job < BS_RUN_GROUP_MAX ? per_job : BS_RUN_GROUP_MAX };
+		   .group_size = per_job < 1 ? 1 : per_job < BS_RUN_GROUP_MAX ? per_job
+							       : BS_RUN_GROUP_MAX,
+		   .first = first, .done = first };
 	atomic_init(&p.stop, 0);
 	pthread_mutex_init(&p.lock, NULL);
-	size_t groups = ((size_t)n + (size_t)p.group_size - 1) / (size_t)p.group_size;
+	size_t groups = ((size_t)(n - first) + (size_t)p.group_size - 1) / (size_t)p.group_size;
 	bs_parallel_for(jobs, groups, run_members, members_stop, &p);
 	pthread_mutex_destroy(&p.lock);
 
@@ -608,7 +622,7 @@ int bs_ensemble_run(const bs_scenario *sc, const bs_ensemble_opts *opts,
 			out->sensitive = 1;
 	}
 	make_verdict(out, sc->slip.jitter > 0 || sc->noise.enabled, vals);
-	bs_caveats_build(&out->caveats, &p.nominal, &out->verdict, NULL);
+	bs_caveats_build(&out->caveats, first ? opts->nominal : &p.nominal, &out->verdict, NULL);
 	bs_result_done(&p.nominal);
 	free(vals);
 	out->cpu_seconds = p.cpu;
