@@ -62,6 +62,7 @@ double bs_contact_fraction(const bs_scenario *sc, const bs_derived *d, const bs_
 		near_cos[k] = cos(fmin(M_PI, 2 * m.def[k].half_span + 1e-3));
 	double step = m.omega_cage / tr->fs, rc = cos(step), rs = sin(step);
 	double cc = 0, cs = 0;
+	int hint = 0;
 	for (size_t k = 0; k < tr->n; k++) {
 		if (k % BS_CONTACT_RESYNC == 0) {
 			double cage = bs_model_cage_angle(&m, bs_trace_time(tr, k));
@@ -75,7 +76,9 @@ double bs_contact_fraction(const bs_scenario *sc, const bs_derived *d, const bs_
 		double x = tr->x[k], y = tr->y[k];
 		double margin = 1e-15 + 1e-12 * (fabs(x) + fabs(y));
 		int far_touch = 0, maybe = 0;
-		for (int i = 0; i < m.balls && !far_touch; i++) {
+		/* The ball that decided the last sample first: it mostly decides this one. */
+		for (int r = 0; r < m.balls && !far_touch; r++) {
+			int i = hint + r < m.balls ? hint + r : hint + r - m.balls;
 			double c = cc * m.ball_cos[i] - cs * m.ball_sin[i];
 			double s = cs * m.ball_cos[i] + cc * m.ball_sin[i];
 			double gap = x * c + y * s - m.clearance; /* before any drop */
@@ -84,10 +87,12 @@ double bs_contact_fraction(const bs_scenario *sc, const bs_derived *d, const bs_
 			int near = 0;
 			for (int j = 0; j < m.n_defects; j++)
 				near |= c * m.def[j].cos_alpha + s * m.def[j].sin_alpha > near_cos[j];
-			if (gap > margin && !near)
+			if (gap > margin && !near) {
 				far_touch = 1;
-			else
+				hint = i;
+			} else {
 				maybe = 1;
+			}
 		}
 		if (far_touch)
 			touching++;
