@@ -4,6 +4,7 @@
  * fault search), as a table, JSON, a spectra CSV and figures, optionally
  * beside a simulation of the same bearing at the measured speed.
  */
+#include "cli/figure_help.h"
 #include "cli/commands.h"
 
 #include <locale.h>
@@ -166,9 +167,9 @@ static const bs_cli_option analyze_options[] = {
 	  "waveform, spectrum, envelope and kurtogram figures", bs_cli_store_string,
 	  FIELD(figures) },
 	{ "--format", NULL, BS_ARG_REQUIRED, "LIST", NULL,
-	  "figure formats, png,pdf,svg (default png)", bs_cli_store_string, FIELD(formats) },
+	  BS_CLI_FORMAT_HELP, bs_cli_store_string, FIELD(formats) },
 	{ "--theme", NULL, BS_ARG_REQUIRED, "NAME", NULL,
-	  "figure theme: light, dark, print or a file", bs_cli_store_string, FIELD(theme) },
+	  BS_CLI_THEME_HELP, bs_cli_store_string, FIELD(theme) },
 	{ "--compare", NULL, BS_ARG_REQUIRED, "FILE", NULL,
 	  "simulate that scenario at the measured speed and compare", set_compare, 0 },
 	{ "--compare-preset", NULL, BS_ARG_REQUIRED, "P", NULL, "the same for a preset",

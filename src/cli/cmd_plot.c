@@ -3,6 +3,7 @@
  * figure (plot/figures.h), or an overlay of several scenarios with
  * --compare.
  */
+#include "cli/figure_help.h"
 #include "cli/commands.h"
 
 #include <stddef.h>
@@ -98,8 +99,7 @@ static const bs_cli_option plot_options[] = {
 	{ "--output", "-o", BS_ARG_REQUIRED, "PATH", NULL, "the figure file to write (required)",
 	  bs_cli_store_string, FIELD(output) },
 	{ "--theme", NULL, BS_ARG_REQUIRED, "NAME", NULL,
-	  "light (default; print when NO_COLOR is set), dark,\n"
-	  "print, or a path to a theme file", bs_cli_store_string, FIELD(fig.theme) },
+	  BS_CLI_THEME_HELP, bs_cli_store_string, FIELD(fig.theme) },
 	{ "--size", NULL, BS_ARG_REQUIRED, "WxH[mm|cm|in]", NULL,
 	  "page size, e.g. 180x120mm or 7x5in", set_size, 0 },
 	{ "--dpi", NULL, BS_ARG_REQUIRED, "N", NULL, "PNG resolution (default 200)", set_dpi, 0 },

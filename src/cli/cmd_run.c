@@ -2,6 +2,7 @@
  * cmd_run.c - `bearingsim run`: simulate one scenario and report it as a
  * table (default) or JSON, optionally writing the trace as CSV.
  */
+#include "cli/figure_help.h"
 #include "cli/commands.h"
 
 #include <locale.h>
@@ -55,9 +56,9 @@ static const bs_cli_option run_options[] = {
 	  "write the report, orbit, waveform, spectrum and envelope\n"
 	  "figures into DIR (created if missing)", bs_cli_store_string, FIELD(figures) },
 	{ "--format", NULL, BS_ARG_REQUIRED, "LIST", NULL,
-	  "figure formats, png,pdf,svg (default png)", bs_cli_store_string, FIELD(formats) },
+	  BS_CLI_FORMAT_HELP, bs_cli_store_string, FIELD(formats) },
 	{ "--theme", NULL, BS_ARG_REQUIRED, "NAME", NULL,
-	  "figure theme: light, dark, print or a file", bs_cli_store_string, FIELD(theme) },
+	  BS_CLI_THEME_HELP, bs_cli_store_string, FIELD(theme) },
 	{ "--quiet", "-q", BS_ARG_NONE, NULL, NULL, "no progress bar", bs_cli_store_true,
 	  FIELD(quiet) },
 };

@@ -4,6 +4,7 @@
  * table, CSV, JSON and figures.  Ctrl-C stops the sweep and writes the rows
  * already finished (exit 130).
  */
+#include "cli/figure_help.h"
 #include "cli/commands.h"
 
 #include <locale.h>
@@ -104,9 +105,9 @@ static const bs_cli_option sweep_options[] = {
 	  "metrics against the varied key, envelope spectra stack", bs_cli_store_string,
 	  FIELD(figures) },
 	{ "--format", NULL, BS_ARG_REQUIRED, "LIST", NULL,
-	  "figure formats, png,pdf,svg (default png)", bs_cli_store_string, FIELD(formats) },
+	  BS_CLI_FORMAT_HELP, bs_cli_store_string, FIELD(formats) },
 	{ "--theme", NULL, BS_ARG_REQUIRED, "NAME", NULL,
-	  "figure theme: light, print, or a theme file", bs_cli_store_string, FIELD(theme) },
+	  BS_CLI_THEME_HELP, bs_cli_store_string, FIELD(theme) },
 	{ "--shard", NULL, BS_ARG_REQUIRED, "K/N", NULL,
 	  "run only the K-th of N slices of the grid (then merge)", bs_cli_store_string,
 	  FIELD(shard) },
