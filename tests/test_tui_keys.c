@@ -177,6 +177,19 @@ static void steps_follow_the_table(void **state)
 	keys("-");
 	assert_rel(value("analysis.envelope_band_low_hz"), 0, 0);
 
+	/* AUTO_WORD: a step from auto starts at what it stands for. */
+	select_key("solver.duration_s");
+	assert_true(bs_scenario_duration_auto(&st.sc));
+	keys("+");
+	assert_rel(value("solver.duration_s"), 0.8, 1e-12);
+	bs_param_set_text(&st.sc, bs_param_find("solver.duration_s"), "auto", NULL);
+	keys("-");
+	assert_rel(value("solver.duration_s"), 0.6, 1e-12);
+	select_key("analysis.window_start_s"); /* only the run knows: the default */
+	bs_param_set_text(&st.sc, bs_param_find("analysis.window_start_s"), "auto", NULL);
+	keys("+");
+	assert_rel(value("analysis.window_start_s"), 0.4, 1e-12);
+
 	/* A step the scenario check refuses leaves it unchanged and says why. */
 	select_key("analysis.sample_rate_hz");
 	bs_scenario before = st.sc;

@@ -69,6 +69,13 @@ double bs_param_get(const bs_scenario *sc, const bs_param *p);
 int bs_param_is_auto(const bs_scenario *sc, const bs_param *p);
 
 /*
+ * The value, in p's display unit, that "auto" stands for in sc before a
+ * run (solver.duration_s: bs_scenario_duration), or NAN when only the run
+ * decides it (analysis.window_start_s).  A front-end steps from it.
+ */
+double bs_param_auto_value(const bs_scenario *sc, const bs_param *p);
+
+/*
  * Set a value given in display units (choice index for CHOICE), range-checked.
  * Returns BS_OK, BS_ERR_TYPE (non-integer for INT/CHOICE) or BS_ERR_RANGE;
  * sc is unchanged on error.

@@ -247,6 +247,13 @@ int bs_param_is_auto(const bs_scenario *sc, const bs_param *p)
 	return (p->flags & BS_PARAM_AUTO_WORD) && bs_param_get(sc, p) == BS_PARAM_AUTO_VALUE;
 }
 
+double bs_param_auto_value(const bs_scenario *sc, const bs_param *p)
+{
+	if (p->offset == offsetof(bs_scenario, solver.duration))
+		return bs_scenario_duration(sc) / p->scale;
+	return NAN;
+}
+
 int bs_param_choice_index(const bs_param *p, const char *name)
 {
 	if (p->type != BS_PARAM_CHOICE || !name)

@@ -140,6 +140,12 @@ int tui_form_step(bs_scenario *sc, const bs_param *p, int dir, bs_error *err)
 		if (dir < 0)
 			return BS_OK;
 		nv = p->min;
+	} else if (bs_param_is_auto(sc, p)) {
+		/* From what auto stands for (or the row's default), one step away. */
+		double base = bs_param_auto_value(sc, p);
+		if (!isfinite(base))
+			base = p->def;
+		nv = snap(base + dir * p->step, p->step);
 	} else if (p->flags & BS_PARAM_LOG_STEP) {
 		nv = dir > 0 ? v * p->step : v / p->step;
 		char buf[32];
