@@ -203,20 +203,6 @@ static inline int p_any_gt0(lanes_portable a)
 #define V_GET(vec, out) memcpy((out), (vec).v, sizeof (vec).v)
 #define V_PUT(in) p_load(in)
 #include "bearing_rk4_lanes_body.h"
-#undef V
-#undef LANES_W
-#undef LANES_FN
-#undef LANES_DERIV
-#undef LANES_ATTR
-#undef V_SET1
-#undef V_ADD
-#undef V_SUB
-#undef V_MUL
-#undef V_MAX0
-#undef V_SQRT
-#undef V_ANY_GT0
-#undef V_GET
-#undef V_PUT
 
 #ifdef BS_HAVE_X86_LANES
 /* AVX2 without FMA: the same roundings as the single kernel's SSE2. */
@@ -235,20 +221,6 @@ static inline int p_any_gt0(lanes_portable a)
 #define V_GET(v, out) _mm256_storeu_pd((out), (v))
 #define V_PUT(in) _mm256_loadu_pd(in)
 #include "bearing_rk4_lanes_body.h"
-#undef V
-#undef LANES_W
-#undef LANES_FN
-#undef LANES_DERIV
-#undef LANES_ATTR
-#undef V_SET1
-#undef V_ADD
-#undef V_SUB
-#undef V_MUL
-#undef V_MAX0
-#undef V_SQRT
-#undef V_ANY_GT0
-#undef V_GET
-#undef V_PUT
 
 /* AVX-512F has fused multiply-add; -ffp-contract=off (Makefile) keeps it out. */
 #define V __m512d

@@ -10,7 +10,8 @@
  *   V_GET(v, out) (the lanes into double out[LANES_W]) and
  *   V_PUT(in) (a vector from double in[LANES_W]).
  * Every operation is the one bs_model_deriv_inline and
- * bs_bearing_rk4_advance do for a single member, in the same order.
+ * bs_bearing_rk4_advance do for a single member, in the same order.  The
+ * file undefines these macros at its end.
  */
 
 /* eq. (7) for every lane at table lt: bs_model_deriv_inline's arithmetic. */
@@ -146,3 +147,19 @@ static LANES_ATTR long LANES_FN(bs_sim *const *sim, int n, double stop)
 	hand_back(sim, n, t_prev, t0, step, k, b0, prev_s, prev_f, cur_s, cur_f);
 	return taken;
 }
+
+/* The parameters are this inclusion's: the next one defines its own. */
+#undef V
+#undef LANES_W
+#undef LANES_FN
+#undef LANES_DERIV
+#undef LANES_ATTR
+#undef V_SET1
+#undef V_ADD
+#undef V_SUB
+#undef V_MUL
+#undef V_MAX0
+#undef V_SQRT
+#undef V_ANY_GT0
+#undef V_GET
+#undef V_PUT
