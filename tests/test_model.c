@@ -8,6 +8,8 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "core/model_deriv.h"
+
 /*
  * Static equilibrium of eq. (7) with the accelerations and velocities zero:
  * sum_i F_i cos = 0 and sum_i F_i sin = -W, F_i = K max(0, x c + y s - gamma)^1.5,
@@ -194,6 +196,75 @@ static void vectorised_deriv_matches_reference(void **state)
 	}
 }
 
+/* Two tables agree in everything the derivative and the drops read. */
+static void assert_same_table(const bs_model *m, const bs_balls *a, const bs_balls *b)
+{
+	assert_memory_equal(a->c, b->c, (size_t)m->lanes * sizeof a->c[0]);
+	assert_memory_equal(a->s, b->s, (size_t)m->lanes * sizeof a->s[0]);
+	assert_memory_equal(a->kc, b->kc, (size_t)m->lanes * sizeof a->kc[0]);
+	assert_memory_equal(a->ks, b->ks, (size_t)m->lanes * sizeof a->ks[0]);
+	assert_true(a->in_defect == b->in_defect);
+	assert_true(a->drop_known == b->drop_known);
+	for (int k = 0; k < m->n_defects; k++) {
+		assert_memory_equal(&a->defect_c[k], &b->defect_c[k], sizeof a->defect_c[k]);
+		assert_memory_equal(&a->defect_s[k], &b->defect_s[k], sizeof a->defect_s[k]);
+		for (int i = 0; i < m->balls; i++)
+			if (a->drop_known & ((uint64_t)1 << (k * m->balls + i)))
+				assert_memory_equal(&a->drop[k][i], &b->drop[k][i], sizeof a->drop[k][i]);
+	}
+}
+
+/* The membership shortcut gives bs_model_balls' table at any time, for
+ * defects of every width, several defects, and where it cannot apply. */
+static void shortcut_tables_are_exact(void **state)
+{
+	(void)state;
+	static const char *const cases[][3] = {
+		{ "defect.length_mm=0.5", NULL, NULL },
+		{ "defect.shape=rectangular", "defect.length_mm=2", NULL },
+		{ "defect.length_mm=5", "defect.span=geometric", NULL },
+		{ "defect.length_mm=0.05", "defect.angle_deg=0", NULL },
+		{ "defect.location=inner", NULL, NULL },
+		{ "defect.location=ball", NULL, NULL },
+		{ "defect.shape=none", NULL, NULL },
+	};
+	srand(7);
+	for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+		for (int several = 0; several < 2; several++) {
+			bs_scenario sc;
+			bs_test_scenario(&sc, cases[c][0], cases[c][1], cases[c][2], NULL);
+			if (several) {
+				sc.n_more_defects = 1;
+				sc.more_defects[0] = sc.defect;
+				sc.more_defects[0].angle = 1.0;
+			}
+			bs_derived d;
+			assert_int_equal(bs_derive(&sc, &d, NULL), BS_OK);
+			bs_model m;
+			bs_model_init(&m, &sc, &d);
+			bs_model_shortcut sh;
+			bs_model_shortcut_init(&m, &sh);
+			int rotated = 0;
+			for (int n = 0; n < 20000; n++) {
+				/* random times, and times right at the defect edges */
+				double t = n % 2 ? (double)rand() / RAND_MAX
+						 : bs_model_next_edge(&m, (double)rand() / RAND_MAX, 1e-15);
+				if (!isfinite(t))
+					continue;
+				bs_balls a, b;
+				bs_model_balls(&m, t, &a);
+				bs_model_balls_exact(&m, &sh, t, &b);
+				assert_same_table(&m, &a, &b);
+				rotated += sh.usable && bs_model_no_ball_near(&m, &sh,
+									   bs_model_cage_angle(&m, t));
+			}
+			/* the shortcut is taken where it can be */
+			if (sh.usable)
+				assert_true(rotated > 1000);
+		}
+	}
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -202,6 +273,7 @@ int main(void)
 		cmocka_unit_test(no_contact_means_free_fall),
 		cmocka_unit_test(edges_are_exact),
 		cmocka_unit_test(vectorised_deriv_matches_reference),
+		cmocka_unit_test(shortcut_tables_are_exact),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -37,77 +37,20 @@ const bs_balls *bs_bearing_rk4_kept_table(const bs_bearing_system *bs, double t)
 	return NULL;
 }
 
-/*
- * Ball membership from the closed form.  Ball i sits at 2 pi i / Z + cage,
- * so the ball nearest an outer-race defect centre alpha is (alpha - cage)
- * Z / (2 pi) pitches from a whole number of pitches.  When, for every
- * defect, that distance exceeds the widest angle the table's own test
- * could accept (asin of its reach, plus a margin far above the round-off
- * of the tables: 1e-9 rad against 1e-13), no ball is in or next to a
- * defect and the table's defect tests would set nothing: the rotation
- * alone gives the same table.  Otherwise (and for inner-race, ball and
- * wide defects) the full table is made.
- */
-void bs_bearing_rk4_shortcut_init(const bs_model *m, bs_rk4_shortcut *sc)
-{
-	sc->usable = m->n_defects > 0;
-	for (int k = 0; k < m->n_defects; k++) {
-		const bs_model_defect *df = &m->def[k];
-		/* The loosest test in race_defect: "drop known", a hair outside. */
-		double reach = df->sin_half_span * (1 + 1e-6) + 1e-12;
-		if (df->location != BS_LOCATION_OUTER || df->omega_defect != 0 || df->reach != 0 ||
-		    !(reach < 0.5)) {
-			sc->usable = 0;
-			return;
-		}
-		sc->limit[k] = (asin(reach) + 1e-9) * m->inv_pitch;
-	}
-}
-
-/* 1 when no ball can be within any defect's reach at this cage angle. */
-static int no_ball_near(const bs_model *m, const bs_rk4_shortcut *sc, double cage)
-{
-	for (int k = 0; k < m->n_defects; k++) {
-		double q = (m->def[k].alpha - cage) * m->inv_pitch; /* centre, in ball pitches */
-		double whole = (double)(long)q;
-		double frac = q - (whole > q ? whole - 1 : whole);   /* in [0, 1) */
-		if (frac < sc->limit[k] || 1 - frac < sc->limit[k])
-			return 0;
-	}
-	return 1;
-}
-
-/* bs_model_balls_from, by the shortcut when it gives the same table. */
-static void table(const bs_model *m, const bs_rk4_shortcut *sc, double t, double cage, double cc,
-		  double cs, bs_balls *b)
-{
-	if (sc->usable && no_ball_near(m, sc, cage))
-		bs_model_balls_rotate(m, t, cc, cs, b);
-	else
-		bs_model_balls_from(m, t, cage, cc, cs, b);
-}
-
-/* bs_model_balls, by the shortcut when it gives the same table. */
-static void exact_table(const bs_model *m, const bs_rk4_shortcut *sc, double t, bs_balls *b)
-{
-	double cage = bs_model_cage_angle(m, t);
-	table(m, sc, t, cage, cos(cage), sin(cage), b);
-}
-
-void bs_bearing_rk4_step_tables(const bs_bearing_system *bs, const bs_rk4_shortcut *sc, long n,
+void bs_bearing_rk4_step_tables(const bs_bearing_system *bs, const bs_model_shortcut *sc, long n,
 			const bs_balls *b0, double tm, double t1, bs_balls *bm, bs_balls *b1)
 {
 	const bs_model *m = &bs->m;
 	if (n % BS_BEARING_RESYNC_STEPS == 0 || m->slip) {
-		exact_table(m, sc, tm, bm);
-		exact_table(m, sc, t1, b1);
+		bs_model_balls_exact(m, sc, tm, bm);
+		bs_model_balls_exact(m, sc, t1, b1);
 		return;
 	}
 	double ch = bs->rot_half[0], sh = bs->rot_half[1];
 	double c0 = b0->c[0], s0 = b0->s[0];
 	double cm = c0 * ch - s0 * sh, sm = s0 * ch + c0 * sh;
-	table(m, sc, tm, bs_model_cage_angle(m, tm), cm, sm, bm);
-	table(m, sc, t1, bs_model_cage_angle(m, t1), cm * ch - sm * sh, sm * ch + cm * sh, b1);
+	bs_model_balls_by(m, sc, tm, bs_model_cage_angle(m, tm), cm, sm, bm);
+	bs_model_balls_by(m, sc, t1, bs_model_cage_angle(m, t1), cm * ch - sm * sh, sm * ch + cm * sh, b1);
 }
 
 /* A sample strictly inside the step just taken (another sample rate):
@@ -151,8 +94,8 @@ __attribute__((flatten)) int bs_bearing_rk4_advance(bs_sim *sim, double stop, bs
 	if (!kept)
 		return BS_OK;
 
-	bs_rk4_shortcut sc;
-	bs_bearing_rk4_shortcut_init(m, &sc);
+	bs_model_shortcut sc;
+	bs_model_shortcut_init(m, &sc);
 	bs_balls tab[3];
 	bs_balls *b0 = &tab[0], *bm = &tab[1], *b1 = &tab[2];
 	*b0 = *kept;

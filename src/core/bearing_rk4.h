@@ -43,15 +43,8 @@ int bs_bearing_rk4_advance(struct bs_sim *sim, double stop, bs_error *err);
  */
 #include "bearingsim/model.h"
 #include "bearingsim/stepper.h"
+#include "model_deriv.h"
 #include "system_bearing.h"
-
-/* The closed-form membership shortcut of bs_model_balls_from. */
-typedef struct bs_rk4_shortcut {
-	int usable;                      /* every defect on the outer race, narrow */
-	double limit[BS_MAX_DEFECTS];    /* pitches: nearer than this, test in full */
-} bs_rk4_shortcut;
-
-void bs_bearing_rk4_shortcut_init(const bs_model *m, bs_rk4_shortcut *sc);
 
 /* The table that the system's table_at would find for t without making
  * one, or NULL. */
@@ -59,7 +52,7 @@ const bs_balls *bs_bearing_rk4_kept_table(const bs_bearing_system *bs, double t)
 
 /* The tables at the middle (tm) and end (t1) of grid step n from b0, the
  * one at its start, as the system would make them. */
-void bs_bearing_rk4_step_tables(const bs_bearing_system *bs, const bs_rk4_shortcut *sc, long n,
+void bs_bearing_rk4_step_tables(const bs_bearing_system *bs, const bs_model_shortcut *sc, long n,
 				const bs_balls *b0, double tm, double t1, bs_balls *bm,
 				bs_balls *b1);
 

@@ -51,8 +51,8 @@ static LANES_ATTR long LANES_FN(bs_sim *const *sim, int n, double stop)
 	const bs_model *m = &bs->m;
 	if (!lanes_can_start(sim, n, stop))
 		return 0;
-	bs_rk4_shortcut sc;
-	bs_bearing_rk4_shortcut_init(m, &sc);
+	bs_model_shortcut sc;
+	bs_model_shortcut_init(m, &sc);
 	bs_balls tab[3];
 	bs_balls *b0 = &tab[0], *bm = &tab[1], *b1 = &tab[2];
 	*b0 = *bs_bearing_rk4_kept_table(bs, st0->t);

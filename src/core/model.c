@@ -229,6 +229,33 @@ void bs_model_balls_rotate(const bs_model *m, double t, double cc, double cs, bs
 	}
 }
 
+/*
+ * Ball membership from the closed form.  Ball i sits at 2 pi i / Z + cage,
+ * so the ball nearest an outer-race defect centre alpha is (alpha - cage)
+ * Z / (2 pi) pitches from a whole number of pitches.  When, for every
+ * defect, that distance exceeds the widest angle the table's own test
+ * could accept (asin of its reach, plus a margin far above the round-off
+ * of the tables: 1e-9 rad against 1e-13), no ball is in or next to a
+ * defect and the table's defect tests would set nothing: the rotation
+ * alone gives the same table.  Otherwise (and for inner-race, ball and
+ * wide defects) the full table is made.
+ */
+void bs_model_shortcut_init(const bs_model *m, bs_model_shortcut *sc)
+{
+	sc->usable = m->n_defects > 0;
+	for (int k = 0; k < m->n_defects; k++) {
+		const bs_model_defect *df = &m->def[k];
+		/* The loosest test in race_defect: "drop known", a hair outside. */
+		double reach = df->sin_half_span * (1 + 1e-6) + 1e-12;
+		if (df->location != BS_LOCATION_OUTER || df->omega_defect != 0 || df->reach != 0 ||
+		    !(reach < 0.5)) {
+			sc->usable = 0;
+			return;
+		}
+		sc->limit[k] = (asin(reach) + 1e-9) * m->inv_pitch;
+	}
+}
+
 void bs_model_balls_from(const bs_model *m, double t, double cage, double cc, double cs,
 			 bs_balls *b)
 {

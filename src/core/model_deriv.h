@@ -7,6 +7,8 @@
 #ifndef BS_MODEL_DERIV_H
 #define BS_MODEL_DERIV_H
 
+#include <math.h>
+
 #include "bearingsim/model.h"
 
 #ifdef __SSE2__
@@ -23,6 +25,51 @@ double bs_model_table_drop(const bs_model *m, const bs_balls *b, uint64_t in, in
  * Exactly what bs_model_balls_from gives when no ball is at a defect and
  * every defect is on the outer race (the fused rk4 kernel's shortcut). */
 void bs_model_balls_rotate(const bs_model *m, double t, double cc, double cs, bs_balls *b);
+
+/*
+ * The closed-form membership shortcut of bs_model_balls_from (model.c
+ * explains it): a table with no ball near an outer-race defect is the
+ * rotation alone.  bs_model_balls_by and bs_model_balls_exact give the same
+ * tables as bs_model_balls_from and bs_model_balls, bit for bit.
+ */
+typedef struct bs_model_shortcut {
+	int usable;                      /* every defect on the outer race, narrow */
+	double limit[BS_MAX_DEFECTS];    /* pitches: nearer than this, test in full */
+} bs_model_shortcut;
+
+void bs_model_shortcut_init(const bs_model *m, bs_model_shortcut *sc);
+
+/* 1 when no ball can be within any defect's reach at this cage angle. */
+static inline int bs_model_no_ball_near(const bs_model *m, const bs_model_shortcut *sc,
+					double cage)
+{
+	for (int k = 0; k < m->n_defects; k++) {
+		double q = (m->def[k].alpha - cage) * m->inv_pitch; /* centre, in ball pitches */
+		double whole = (double)(long)q;
+		double frac = q - (whole > q ? whole - 1 : whole);   /* in [0, 1) */
+		if (frac < sc->limit[k] || 1 - frac < sc->limit[k])
+			return 0;
+	}
+	return 1;
+}
+
+/* bs_model_balls_from, by the shortcut when it gives the same table. */
+static inline void bs_model_balls_by(const bs_model *m, const bs_model_shortcut *sc, double t,
+				     double cage, double cc, double cs, bs_balls *b)
+{
+	if (sc->usable && bs_model_no_ball_near(m, sc, cage))
+		bs_model_balls_rotate(m, t, cc, cs, b);
+	else
+		bs_model_balls_from(m, t, cage, cc, cs, b);
+}
+
+/* bs_model_balls, by the shortcut when it gives the same table. */
+static inline void bs_model_balls_exact(const bs_model *m, const bs_model_shortcut *sc, double t,
+					bs_balls *b)
+{
+	double cage = bs_model_cage_angle(m, t);
+	bs_model_balls_by(m, sc, t, cage, cos(cage), sin(cage), b);
+}
 
 /* The balls (bit i for ball i+1) that membership in puts in any defect. */
 uint64_t bs_model_balls_in(const bs_model *m, uint64_t in);

@@ -64,7 +64,7 @@ static const bs_balls *table_lookup(bs_bearing_system *bs, double t)
 		return &bs->ring[before];
 	bs_balls *b = &bs->ring[bs->ring_next];
 	bs->ring_next = (bs->ring_next + 1) % BS_BEARING_RING;
-	bs_model_balls(&bs->m, t, b);
+	bs_model_balls_exact(&bs->m, &bs->shortcut, t, b);
 	return b;
 }
 
@@ -204,6 +204,7 @@ int bs_bearing_system_init(bs_bearing_system *bs, const bs_scenario *sc, const b
 			   double h, bs_system *sys, bs_error *err)
 {
 	bs_model_init(&bs->m, sc, d);
+	bs_model_shortcut_init(&bs->m, &bs->shortcut);
 	bs->slip.omega = bs->slip.phase = NULL;
 	if ((sc->slip.jitter > 0 || sc->slip.mean != 0) && make_slip(bs, sc, d, err))
 		return BS_ERR_NOMEM;

@@ -14,6 +14,7 @@
 
 #include "bearingsim/model.h"
 #include "bearingsim/system.h"
+#include "model_deriv.h"
 
 /*
  * Exact cage angles are recomputed every this many grid steps; in between,
@@ -50,6 +51,7 @@ typedef struct bs_path_model {
 
 typedef struct bs_bearing_system {
 	bs_model m;
+	bs_model_shortcut shortcut;  /* exact tables without needless defect tests */
 	bs_path_model path;
 	double rot_half[2];          /* cos, sin of the cage's turn in h/2 */
 	bs_balls grid[3];            /* the grid fast path's tables */
