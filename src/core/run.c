@@ -274,28 +274,6 @@ static int run_finish(const bs_scenario *sc, bs_sim *sim, int rc, bs_result *out
 	return BS_OK;
 }
 
-int bs_run(const bs_scenario *sc, const bs_run_hooks *hooks, bs_result *out, bs_error *err)
-{
-	double cpu0 = thread_cpu_seconds();
-	int rc;
-	bs_sim *sim = run_start(sc, out, &rc, err);
-	if (!sim)
-		return rc;
-	double chunk = bs_scenario_duration(sc) / BS_RUN_CHUNKS;
-	while (!bs_sim_done(sim)) {
-		if ((rc = run_cancelled(hooks, err)))
-			break;
-		if ((rc = bs_sim_advance(sim, bs_sim_time(sim) + chunk, err)))
-			break;
-		if (hooks && hooks->progress)
-			hooks->progress(hooks->user, bs_sim_progress(sim));
-	}
-	if ((rc = run_finish(sc, sim, rc, out, err)))
-		return rc;
-	out->cpu_seconds = thread_cpu_seconds() - cpu0;
-	return BS_OK;
-}
-
 int bs_run_group(const bs_scenario *const *sc, int n, const bs_run_hooks *hooks,
 		 bs_result *out, bs_error *err, int *failed)
 {
@@ -344,4 +322,12 @@ int bs_run_group(const bs_scenario *const *sc, int n, const bs_run_hooks *hooks,
 			if (i != *failed)
 				bs_result_done(&out[i]);
 	return rc;
+}
+
+/* A group of one: the same pipeline, the single kernel's advance. */
+int bs_run(const bs_scenario *sc, const bs_run_hooks *hooks, bs_result *out, bs_error *err)
+{
+	int failed;
+	bs_error unused;
+	return bs_run_group(&sc, 1, hooks, out, err ? err : &unused, &failed);
 }
