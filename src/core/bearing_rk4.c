@@ -37,10 +37,11 @@ const bs_balls *bs_bearing_rk4_kept_table(const bs_bearing_system *bs, double t)
 	return NULL;
 }
 
-void bs_bearing_rk4_step_tables(const bs_bearing_system *bs, const bs_model_shortcut *sc, long n,
-			const bs_balls *b0, double tm, double t1, bs_balls *bm, bs_balls *b1)
+void bs_bearing_rk4_step_tables(const bs_bearing_system *bs, long n, const bs_balls *b0,
+				double tm, double t1, bs_balls *bm, bs_balls *b1)
 {
 	const bs_model *m = &bs->m;
+	const bs_model_shortcut *sc = &bs->shortcut;
 	if (n % BS_BEARING_RESYNC_STEPS == 0 || m->slip) {
 		bs_model_balls_exact(m, sc, tm, bm);
 		bs_model_balls_exact(m, sc, t1, b1);
@@ -50,7 +51,8 @@ void bs_bearing_rk4_step_tables(const bs_bearing_system *bs, const bs_model_shor
 	double c0 = b0->c[0], s0 = b0->s[0];
 	double cm = c0 * ch - s0 * sh, sm = s0 * ch + c0 * sh;
 	bs_model_balls_by(m, sc, tm, bs_model_cage_angle(m, tm), cm, sm, bm);
-	bs_model_balls_by(m, sc, t1, bs_model_cage_angle(m, t1), cm * ch - sm * sh, sm * ch + cm * sh, b1);
+	bs_model_balls_by(m, sc, t1, bs_model_cage_angle(m, t1), cm * ch - sm * sh,
+			  sm * ch + cm * sh, b1);
 }
 
 /* A sample strictly inside the step just taken (another sample rate):
@@ -94,8 +96,6 @@ __attribute__((flatten)) int bs_bearing_rk4_advance(bs_sim *sim, double stop, bs
 	if (!kept)
 		return BS_OK;
 
-	bs_model_shortcut sc;
-	bs_model_shortcut_init(m, &sc);
 	bs_balls tab[3];
 	bs_balls *b0 = &tab[0], *bm = &tab[1], *b1 = &tab[2];
 	*b0 = *kept;
@@ -114,7 +114,7 @@ __attribute__((flatten)) int bs_bearing_rk4_advance(bs_sim *sim, double stop, bs
 	while (t0 < stop && n + 1 < st->n_grid) {
 		double t1 = bs_stepper_grid_time(st, n + 1);
 		double h = t1 - t0, tm = 0.5 * (t0 + t1);
-		bs_bearing_rk4_step_tables(bs, &sc, n, b0, tm, t1, bm, b1);
+		bs_bearing_rk4_step_tables(bs, n, b0, tm, t1, bm, b1);
 		for (int j = 0; j < 4; j++)
 			y[j] = s0[j] + h / 2 * f0[j];
 		bs_model_deriv_inline(m, bm, BS_PIECE_BY_TIME, y, k2);

@@ -52,9 +52,8 @@ const bs_balls *bs_bearing_rk4_kept_table(const bs_bearing_system *bs, double t)
 
 /* The tables at the middle (tm) and end (t1) of grid step n from b0, the
  * one at its start, as the system would make them. */
-void bs_bearing_rk4_step_tables(const bs_bearing_system *bs, const bs_model_shortcut *sc, long n,
-				const bs_balls *b0, double tm, double t1, bs_balls *bm,
-				bs_balls *b1);
+void bs_bearing_rk4_step_tables(const bs_bearing_system *bs, long n, const bs_balls *b0,
+				double tm, double t1, bs_balls *bm, bs_balls *b1);
 
 /* The step record that the sampler's dense output reads (stepper.h). */
 void bs_bearing_rk4_set_last(bs_step *ls, double t0, double t1, const double *s0,

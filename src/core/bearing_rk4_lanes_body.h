@@ -51,8 +51,6 @@ static LANES_ATTR long LANES_FN(bs_sim *const *sim, int n, double stop)
 	const bs_model *m = &bs->m;
 	if (!lanes_can_start(sim, n, stop))
 		return 0;
-	bs_model_shortcut sc;
-	bs_model_shortcut_init(m, &sc);
 	bs_balls tab[3];
 	bs_balls *b0 = &tab[0], *bm = &tab[1], *b1 = &tab[2];
 	*b0 = *bs_bearing_rk4_kept_table(bs, st0->t);
@@ -86,7 +84,7 @@ static LANES_ATTR long LANES_FN(bs_sim *const *sim, int n, double stop)
 		double h = t1 - t0, tm = 0.5 * (t0 + t1);
 		if (sample_inside(lead, k, t1))
 			break; /* the dense output is the single kernel's */
-		bs_bearing_rk4_step_tables(bs, &sc, step, b0, tm, t1, bm, b1);
+		bs_bearing_rk4_step_tables(bs, step, b0, tm, t1, bm, b1);
 		lane_offsets(m, bm, &lm);
 		lane_offsets(m, b1, &l1);
 		V half = V_SET1(h / 2), whole = V_SET1(h), sixth = V_SET1(h / 6), two = V_SET1(2.0);
