@@ -253,6 +253,10 @@ double bs_scenario_record_start(const bs_scenario *sc);
 #define BS_PAPER_SPAN_S 0.7
 #define BS_MODULATED_WINDOW_S 1.8
 
+/* 1 when a defect of sc (the first or one of the list), of a shape other
+ * than none, sits at location (bs_defect_location). */
+int bs_scenario_has_defect_at(const bs_scenario *sc, int location);
+
 /* The simulated span, s, with auto resolved as above. */
 double bs_scenario_duration(const bs_scenario *sc);
 

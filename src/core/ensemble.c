@@ -126,21 +126,11 @@ static double uniform_pm1(uint64_t seed, int member, int draw)
 	return (double)(draw_bits(seed, member, draw) >> 11) * 0x1p-52 - 1.0;
 }
 
-/* 1 when a defect sits on a ball: the balls are then not interchangeable. */
-static int has_ball_defect(const bs_scenario *sc)
-{
-	if (sc->defect.shape != BS_DEFECT_NONE && sc->defect.location == BS_LOCATION_BALL)
-		return 1;
-	for (int k = 0; k < sc->n_more_defects; k++)
-		if (sc->more_defects[k].shape != BS_DEFECT_NONE &&
-		    sc->more_defects[k].location == BS_LOCATION_BALL)
-			return 1;
-	return 0;
-}
-
+/* A defect on a ball tells the balls apart: the starts then span a whole turn. */
 double bs_ensemble_cage_span(const bs_scenario *sc)
 {
-	return has_ball_defect(sc) ? 2 * M_PI : 2 * M_PI / sc->bearing.balls;
+	return bs_scenario_has_defect_at(sc, BS_LOCATION_BALL) ? 2 * M_PI
+							       : 2 * M_PI / sc->bearing.balls;
 }
 
 void bs_ensemble_member_initial(const bs_scenario *sc, const bs_ensemble_opts *opts,

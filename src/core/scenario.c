@@ -43,21 +43,23 @@ int bs_scenario_duration_auto(const bs_scenario *sc)
 	return sc->solver.duration == BS_PARAM_AUTO_VALUE;
 }
 
-/* 1 when a defect of the scenario is on the inner race or a ball. */
-static int has_modulated_defect(const bs_scenario *sc)
+int bs_scenario_has_defect_at(const bs_scenario *sc, int location)
 {
-	int any = sc->defect.shape != BS_DEFECT_NONE && sc->defect.location != BS_LOCATION_OUTER;
+	if (sc->defect.shape != BS_DEFECT_NONE && sc->defect.location == location)
+		return 1;
 	for (int k = 0; k < sc->n_more_defects && k < BS_MAX_DEFECTS - 1; k++)
-		any |= sc->more_defects[k].shape != BS_DEFECT_NONE &&
-		       sc->more_defects[k].location != BS_LOCATION_OUTER;
-	return any;
+		if (sc->more_defects[k].shape != BS_DEFECT_NONE &&
+		    sc->more_defects[k].location == location)
+			return 1;
+	return 0;
 }
 
 double bs_scenario_duration(const bs_scenario *sc)
 {
 	if (!bs_scenario_duration_auto(sc))
 		return sc->solver.duration;
-	if (!has_modulated_defect(sc))
+	if (!bs_scenario_has_defect_at(sc, BS_LOCATION_INNER) &&
+	    !bs_scenario_has_defect_at(sc, BS_LOCATION_BALL))
 		return BS_PAPER_SPAN_S;
 	/* The window as the user placed it; auto windows start at the paper's 0.35 s. */
 	double start = bs_scenario_window_auto(sc) ? BS_PAPER_SPAN_S / 2 : sc->analysis.window_start;
