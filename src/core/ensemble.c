@@ -365,6 +365,15 @@ static int members_stop(void *user)
 	return 0;
 }
 
+/* Member i's scenario, its initial state and seed recorded in out. */
+static void record_member(const bs_scenario *sc, const bs_ensemble_opts *opts, bs_ensemble *out,
+			  int i, bs_scenario *member)
+{
+	bs_ensemble_member(sc, opts, i, member);
+	out->initial[i] = member->initial;
+	out->seed[i] = member->random.seed;
+}
+
 /*
  * Members group * p->group_size onwards (p->group_size of them, the last
  * group fewer), on any thread.  bs_run_group advances a group's members in
@@ -380,9 +389,7 @@ static void run_members(void *user, size_t group, int worker)
 	bs_scenario sc[BS_RUN_GROUP_MAX];
 	const bs_scenario *each[BS_RUN_GROUP_MAX] = { 0 };
 	for (int i = 0; i < count; i++) {
-		bs_ensemble_member(p->sc, p->opts, first + i, &sc[i]);
-		p->out->initial[first + i] = sc[i].initial;
-		p->out->seed[first + i] = sc[i].random.seed;
+		record_member(p->sc, p->opts, p->out, first + i, &sc[i]);
 		each[i] = &sc[i];
 	}
 	bs_result r[BS_RUN_GROUP_MAX];
@@ -568,11 +575,9 @@ int bs_ensemble_run(const bs_scenario *sc, const bs_ensemble_opts *opts,
 	int first = opts->nominal ? 1 : 0;
 	if (first) {
 		bs_scenario m0;
-		bs_ensemble_member(sc, opts, 0, &m0);
+		record_member(sc, opts, out, 0, &m0);
 		out->member[0] = opts->nominal->metrics;
 		out->stats[0] = opts->nominal->stats;
-		out->initial[0] = m0.initial;
-		out->seed[0] = m0.random.seed;
 	}
 	/* Groups enough to keep every job busy, as large as the lanes allow. */
 	int per_job = (n - first + jobs - 1) / jobs;
