@@ -24,6 +24,9 @@
 #define BS_HAVE_X86_LANES 1
 #endif
 
+/* The loop's helpers: inlined into each instruction set's loop (see above). */
+#define LANES_INLINE static inline __attribute__((always_inline))
+
 /* A table and each ball's offset in eq. (6): the clearance, plus the drop
  * of a ball in a defect, as bs_model_deriv_inline adds them.  Most tables
  * have no ball in a defect and share one row of clearances. */
@@ -41,7 +44,7 @@ static void lane_table_init(const bs_model *m, lane_table *lt, double *clear)
 	lt->clear = clear;
 }
 
-static inline __attribute__((always_inline)) void lane_offsets(const bs_model *m, const bs_balls *b, lane_table *lt)
+LANES_INLINE void lane_offsets(const bs_model *m, const bs_balls *b, lane_table *lt)
 {
 	uint64_t per = b->in_defect;
 	lt->b = b;
@@ -56,7 +59,7 @@ static inline __attribute__((always_inline)) void lane_offsets(const bs_model *m
 }
 
 /* Every member at the same grid step, able to start the fused kernel there. */
-static inline __attribute__((always_inline)) int lanes_can_start(bs_sim *const *sim, int n, double stop)
+LANES_INLINE int lanes_can_start(bs_sim *const *sim, int n, double stop)
 {
 	const bs_stepper *lead = sim[0]->st;
 	for (int l = 0; l < n; l++) {
@@ -70,7 +73,7 @@ static inline __attribute__((always_inline)) int lanes_can_start(bs_sim *const *
 }
 
 /* 1 when trace sample k lies inside the step ending at t1, not on its end. */
-static inline __attribute__((always_inline)) int sample_inside(const bs_sim *sim, size_t k, double t1)
+LANES_INLINE int sample_inside(const bs_sim *sim, size_t k, double t1)
 {
 	if (k >= sim->tr.n)
 		return 0;
@@ -78,7 +81,7 @@ static inline __attribute__((always_inline)) int sample_inside(const bs_sim *sim
 	return ts <= t1 + sim->sample_tol && fabs(ts - t1) > sim->sample_tol;
 }
 
-static inline __attribute__((always_inline)) int any_diverged(double s[4][BS_LANES_MAX], int n)
+LANES_INLINE int any_diverged(double s[4][BS_LANES_MAX], int n)
 {
 	for (int l = 0; l < n; l++) {
 		double one[4] = { s[0][l], s[1][l], s[2][l], s[3][l] };
@@ -89,8 +92,8 @@ static inline __attribute__((always_inline)) int any_diverged(double s[4][BS_LAN
 }
 
 /* The samples on the step end t1 into each member's trace; the next k. */
-static inline __attribute__((always_inline)) size_t store_samples(bs_sim *const *sim, int n, size_t k, double t1,
-			    double s[4][BS_LANES_MAX], double f[4][BS_LANES_MAX])
+LANES_INLINE size_t store_samples(bs_sim *const *sim, int n, size_t k, double t1,
+				  double s[4][BS_LANES_MAX], double f[4][BS_LANES_MAX])
 {
 	const bs_sim *lead = sim[0];
 	for (; k < lead->tr.n; k++) {
@@ -111,9 +114,10 @@ static inline __attribute__((always_inline)) size_t store_samples(bs_sim *const 
 }
 
 /* Each member's stepper and tables as bs_bearing_rk4_advance leaves them. */
-static inline __attribute__((always_inline)) void hand_back(bs_sim *const *sim, int n, double t_prev, double t0, long step, size_t k,
-		      const bs_balls *b0, double ps[4][BS_LANES_MAX], double pf[4][BS_LANES_MAX],
-		      double cs[4][BS_LANES_MAX], double cf[4][BS_LANES_MAX])
+LANES_INLINE void hand_back(bs_sim *const *sim, int n, double t_prev, double t0, long step,
+			    size_t k, const bs_balls *b0, double ps[4][BS_LANES_MAX],
+			    double pf[4][BS_LANES_MAX], double cs[4][BS_LANES_MAX],
+			    double cf[4][BS_LANES_MAX])
 {
 	for (int l = 0; l < n; l++) {
 		bs_stepper *st = sim[l]->st;

@@ -4,7 +4,8 @@
  * bearing_rk4_lanes.c for each instruction set, with these defined:
  *   V                the vector type, of LANES_W doubles;  LANES_FN,
  *                    LANES_DERIV the names of the loop and of its derivative;
- *   LANES_ATTR       attributes of the function (its target);
+ *   LANES_ATTR       attributes of the function (its target; LANES_INLINE, the
+ *                    includer's, forces its helpers inline);
  *   V_SET1(x), V_ADD(a, b), V_SUB(a, b), V_MUL(a, b), V_MAX0(a) (max(a, 0)
  *   as _mm_max_pd(a, 0) has it), V_SQRT(a), V_ANY_GT0(a) (any lane > 0),
  *   V_GET(v, out) (the lanes into double out[LANES_W]) and
@@ -15,8 +16,8 @@
  */
 
 /* eq. (7) for every lane at table lt: bs_model_deriv_inline's arithmetic. */
-static inline __attribute__((always_inline)) LANES_ATTR void LANES_DERIV(const bs_model *m, const lane_table *lt,
-					      const V *s, V *ds)
+LANES_INLINE LANES_ATTR void LANES_DERIV(const bs_model *m, const lane_table *lt, const V *s,
+					 V *ds)
 {
 	const bs_balls *b = lt->b;
 	V zero = V_SET1(0.0);
