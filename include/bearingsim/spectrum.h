@@ -31,7 +31,8 @@ typedef struct bs_spectrum {
 } bs_spectrum;
 
 /* Allocate bins (zeroed, rectangular window).  BS_OK or BS_ERR_NOMEM.
- * Free with bs_spectrum_done. */
+ * amp then belongs to sp: release it with bs_spectrum_done, never free(),
+ * and do not give a spectrum an amp of your own to release. */
 int bs_spectrum_init(bs_spectrum *sp, size_t bins, double df);
 
 /* Release; sp becomes empty.  Safe on an empty or zeroed spectrum. */

@@ -24,8 +24,9 @@ typedef struct bs_trace {
 } bs_trace;
 
 /*
- * Allocate room for n samples (all six channels in one block).
- * Returns BS_OK or BS_ERR_NOMEM (tr is then empty).  Free with bs_trace_done.
+ * Allocate room for n samples (all six channels in one block, zeroed).
+ * Returns BS_OK or BS_ERR_NOMEM (tr is then empty).  The channels belong to
+ * tr: release them with bs_trace_done, never free().
  */
 int bs_trace_init(bs_trace *tr, size_t n, double t0, double fs);
 

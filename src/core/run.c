@@ -12,6 +12,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fft_ws.h"
 #include "sim_internal.h"
 
 /* Simulated time per advance call: small enough for a live progress bar
@@ -130,11 +131,7 @@ int bs_analyse(const bs_scenario *sc, const bs_derived *d, const bs_trace *tr,
 	/* y and y'' of the chosen output: shaft, housing or sensor. */
 	const double *out_y, *out_a;
 	bs_trace_output(tr, sc->analysis.output, &out_y, &out_a);
-	double *envelope = malloc(tr->n * sizeof *envelope);
-	if (!envelope) {
-		rc = BS_ERR_NOMEM;
-		goto out;
-	}
+	double *envelope = bs_fft_ws_scratch(ws);
 	bs_signal_stats_compute(tr->x, tr->n, &m->x);
 	bs_signal_stats_compute(out_y, tr->n, &m->y);
 	bs_signal_stats_compute(tr->ax, tr->n, &m->ax);
@@ -162,7 +159,6 @@ int bs_analyse(const bs_scenario *sc, const bs_derived *d, const bs_trace *tr,
 		goto out;
 	m->env_peak_order = m->env_peak_frequency / d->freq.bpfo;
 out:
-	free(envelope);
 	if (rc == BS_ERR_NOMEM)
 		bs_error_set(err, rc, "", "cannot allocate the spectra");
 	return rc;

@@ -17,7 +17,9 @@
 #endif
 
 #include "bearingsim/scenario.h"
+#include "core/bigbuf.h"
 #include "core/fft_planner.h"
+#include "core/fft_ws.h"
 
 /* FFTW's planner is not thread-safe; executing plans is. */
 static pthread_mutex_t planner_lock = PTHREAD_MUTEX_INITIALIZER;
@@ -73,13 +75,17 @@ char *bs_fft_wisdom_export(void)
 	return text;
 }
 
+/* The arrays share one block (bigbuf.h): one huge page holds them all
+ * for the paper case's 35,000 samples. */
 struct bs_fft_ws {
 	size_t n;
+	void *block;           /* every array below */
 	double *real;          /* n */
 	fftw_complex *half;    /* n/2 + 1 */
 	fftw_complex *full;    /* n, for the analytic signal */
 	double *env;           /* n, envelope scratch */
-	double *win;           /* n, window of kind win_kind; made on first use */
+	double *win;           /* n, window of kind win_kind (-1: not made yet) */
+	double *scratch;       /* n, the caller's (bs_fft_ws_scratch) */
 	int win_kind;
 	double win_sum;        /* sum of win: n times its coherent gain */
 	fftw_plan r2c;         /* real -> half */
@@ -94,7 +100,10 @@ static inline double magnitude(double re, double im)
 
 int bs_spectrum_init(bs_spectrum *sp, size_t bins, double df)
 {
-	sp->amp = calloc(bins ? bins : 1, sizeof *sp->amp);
+	/* Large at fine steps (175,001 bins at dt 1e-6): a big buffer. */
+	if (bins > SIZE_MAX / sizeof *sp->amp)
+		bins = SIZE_MAX; /* refused below */
+	sp->amp = bs_bigbuf_alloc((bins ? bins : 1) * sizeof *sp->amp);
 	sp->n = sp->amp ? bins : 0;
 	sp->df = df;
 	sp->window = BS_WINDOW_RECT;
@@ -105,7 +114,7 @@ void bs_spectrum_done(bs_spectrum *sp)
 {
 	if (!sp)
 		return;
-	free(sp->amp);
+	bs_bigbuf_free(sp->amp);
 	memset(sp, 0, sizeof *sp);
 }
 
@@ -232,11 +241,7 @@ void bs_fft_ws_free(bs_fft_ws *ws)
 	if (ws->c2c_back)
 		fftw_destroy_plan(ws->c2c_back);
 	pthread_mutex_unlock(&planner_lock);
-	fftw_free(ws->real);
-	fftw_free(ws->half);
-	fftw_free(ws->full);
-	fftw_free(ws->env);
-	free(ws->win);
+	bs_bigbuf_free(ws->block);
 	free(ws);
 }
 
@@ -250,12 +255,18 @@ bs_fft_ws *bs_fft_ws_new(size_t n, bs_error *err)
 	if (!ws)
 		goto nomem;
 	ws->n = n;
-	ws->real = fftw_alloc_real(n);
-	ws->half = fftw_alloc_complex(n / 2 + 1);
-	ws->full = fftw_alloc_complex(n);
-	ws->env = fftw_alloc_real(n);
-	if (!ws->real || !ws->half || !ws->full || !ws->env)
+	ws->win_kind = -1;
+	/* Offsets in doubles, each array starting on a 64-byte boundary. */
+	size_t lane = (n + 7) / 8 * 8, half = (2 * (n / 2 + 1) + 7) / 8 * 8;
+	if (!(ws->block = bs_bigbuf_alloc((4 * lane + half + 2 * lane) * sizeof(double))))
 		goto nomem;
+	double *at = ws->block;
+	ws->real = at;
+	ws->half = (fftw_complex *)(at += lane);
+	ws->full = (fftw_complex *)(at += half);
+	ws->env = at += 2 * lane;
+	ws->win = at += lane;
+	ws->scratch = at + lane;
 	/* ESTIMATE: deterministic and instant; MEASURE would time the machine. */
 	pthread_mutex_lock(&planner_lock);
 	ws->r2c = bs_fft_plan_r2c((int)n, ws->real, ws->half);
@@ -273,6 +284,10 @@ nomem:
 }
 
 size_t bs_fft_ws_length(const bs_fft_ws *ws) { return ws->n; }
+
+double *bs_fft_ws_input(bs_fft_ws *ws) { return ws->real; }
+
+double *bs_fft_ws_scratch(bs_fft_ws *ws) { return ws->scratch; }
 
 /* Spectrum of ws->real (already filled, multiplied by a window summing to
  * n * gain) into out. */
@@ -302,7 +317,8 @@ static int spectrum_of_real(bs_fft_ws *ws, double fs, int scaling, double gain,
 int bs_amplitude_spectrum(bs_fft_ws *ws, const double *x, double fs, int scaling,
 			  bs_spectrum *out)
 {
-	memcpy(ws->real, x, ws->n * sizeof *x);
+	if (x != ws->real) /* bs_fft_ws_input: already in place */
+		memcpy(ws->real, x, ws->n * sizeof *x);
 	return spectrum_of_real(ws, fs, scaling, 1.0, out);
 }
 
@@ -312,9 +328,7 @@ int bs_amplitude_spectrum_windowed(bs_fft_ws *ws, const double *x, double fs, in
 	size_t n = ws->n;
 	if (window < 0 || window >= BS_WINDOW_COUNT)
 		return BS_ERR_RANGE;
-	if (!ws->win || ws->win_kind != window) {
-		if (!ws->win && !(ws->win = malloc(n * sizeof *ws->win)))
-			return BS_ERR_NOMEM;
+	if (ws->win_kind != window) {
 		bs_window_fill(window, n, ws->win);
 		ws->win_kind = window;
 		ws->win_sum = bs_window_coherent_gain(ws->win, n) * (double)n;

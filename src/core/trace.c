@@ -1,16 +1,26 @@
 /* trace.c - storage of the analysis window. */
 #include "bearingsim/trace.h"
 
-#include <stdlib.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "bearingsim/scenario.h"
 #include "bearingsim/status.h"
+#include "bigbuf.h"
+
+/* count zeroed channels of n samples in one block: one mapping, so few
+ * page faults when the samples are first written (bigbuf.h). */
+static double *channels(size_t n, size_t count)
+{
+	if (n > SIZE_MAX / sizeof(double) / count)
+		return NULL;
+	return bs_bigbuf_alloc((n ? n : 1) * count * sizeof(double));
+}
 
 int bs_trace_init(bs_trace *tr, size_t n, double t0, double fs)
 {
 	memset(tr, 0, sizeof *tr);
-	double *block = calloc(n ? 6 * n : 1, sizeof *block);
+	double *block = channels(n, 6);
 	if (!block)
 		return BS_ERR_NOMEM;
 	tr->n = n;
@@ -28,7 +38,7 @@ int bs_trace_init(bs_trace *tr, size_t n, double t0, double fs)
 int bs_trace_add_path(bs_trace *tr)
 {
 	size_t n = tr->n;
-	double *block = calloc(n ? 4 * n : 1, sizeof *block);
+	double *block = channels(n, 4);
 	if (!block)
 		return BS_ERR_NOMEM;
 	tr->housing_y = block;
@@ -55,7 +65,7 @@ void bs_trace_done(bs_trace *tr)
 {
 	if (!tr)
 		return;
-	free(tr->housing_y); /* the path block starts there */
-	free(tr->x); /* the block starts at x */
+	bs_bigbuf_free(tr->housing_y); /* the path block starts there */
+	bs_bigbuf_free(tr->x); /* the block starts at x */
 	memset(tr, 0, sizeof *tr);
 }

@@ -6,6 +6,7 @@
 
 #include "bearingsim/scenario.h"
 #include "bearingsim/window.h"
+#include "fft_ws.h"
 
 /* The Hann window's equivalent noise bandwidth, exactly (window.h). */
 #define HANN_ENBW_BINS 1.5
@@ -18,9 +19,7 @@ int bs_velocity_rms_band(bs_fft_ws *ws, const double *a, double fs, double f_low
 	if (n < 2 || !(f_low >= 0 && f_high >= f_low) || !(fs > 0))
 		return bs_error_set(err, BS_ERR_RANGE, "", "velocity band %g to %g Hz of %zu "
 				    "samples at %g Hz", f_low, f_high, n, fs);
-	double *x = malloc(n * sizeof *x);
-	if (!x)
-		return bs_error_set(err, BS_ERR_NOMEM, "", "cannot allocate the velocity spectrum");
+	double *x = bs_fft_ws_input(ws); /* the windowed spectrum works in place */
 	double mean = 0;
 	for (size_t k = 0; k < n; k++)
 		mean += a[k];
@@ -30,7 +29,6 @@ int bs_velocity_rms_band(bs_fft_ws *ws, const double *a, double fs, double f_low
 	bs_spectrum sp = { 0 };
 	int rc = bs_amplitude_spectrum_windowed(ws, x, fs, BS_SCALING_SINGLE_SIDED,
 						BS_WINDOW_HANN, &sp);
-	free(x);
 	if (rc) {
 		bs_spectrum_done(&sp);
 		return bs_error_set(err, rc, "", "cannot compute the velocity spectrum");
