@@ -1,6 +1,7 @@
 /*
- * test_bigbuf.c - large buffers (core/bigbuf.h): zeroed, aligned, writable
- * to their last byte, released by either path, and refused when too large.
+ * test_bigbuf.c - large buffers (core/bigbuf.h): zeroed (reused ones too),
+ * aligned, writable to their last byte, released by either path, and
+ * refused when too large.
  */
 #include "bs_test.h"
 
@@ -30,6 +31,23 @@ static void buffers_are_zeroed_aligned_and_whole(void **state)
 			   (size_t)5 << 20 };
 	for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++)
 		check_buffer(sizes[i]);
+}
+
+/* A released buffer comes back for the next request of its size (bigbuf.c
+ * keeps it): written all over before, it must be zero again. */
+static void reused_buffers_are_zeroed(void **state)
+{
+	(void)state;
+	size_t bytes = (size_t)3 << 20;
+	for (int round = 0; round < 3; round++) {
+		unsigned char *p = bs_bigbuf_alloc(bytes);
+		assert_non_null(p);
+		for (size_t i = 0; i < bytes; i += 1000)
+			assert_int_equal(p[i], 0);
+		assert_int_equal(p[bytes - 1], 0);
+		memset(p, 0xff, bytes);
+		bs_bigbuf_free(p);
+	}
 }
 
 /* Many alive at once do not overlap, whatever order they are freed in. */
@@ -81,6 +99,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(buffers_are_zeroed_aligned_and_whole),
+		cmocka_unit_test(reused_buffers_are_zeroed),
 		cmocka_unit_test(buffers_do_not_overlap),
 		cmocka_unit_test(big_buffers_start_on_a_huge_page),
 		cmocka_unit_test(nothing_and_too_much_are_refused),

@@ -1,6 +1,7 @@
 /* bigbuf.c - large buffers on huge pages where the kernel offers them (bigbuf.h). */
 #include "bigbuf.h"
 
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,6 +43,76 @@ static void *from_calloc(size_t bytes)
 }
 
 #if BIGBUF_MAPS
+/*
+ * Each thread keeps the last few mappings it released for its next
+ * requests of the same size: run after run (ensembles, sweeps, the
+ * workbench) then reuses pages already faulted, and clears only the bytes
+ * asked for, instead of the kernel zeroing whole fresh huge pages.  A
+ * thread's mappings are unmapped when it ends.
+ */
+#define KEEP 6
+
+typedef struct kept_maps {
+	int n;
+	char *start[KEEP];
+	size_t length[KEEP];
+} kept_maps;
+
+static pthread_key_t kept_key;
+static pthread_once_t kept_once = PTHREAD_ONCE_INIT;
+static int kept_usable;
+
+static void unmap_kept(void *p)
+{
+	kept_maps *k = p;
+	for (int i = 0; i < k->n; i++)
+		munmap(k->start[i], k->length[i]);
+	free(k);
+}
+
+static void make_kept_key(void) { kept_usable = pthread_key_create(&kept_key, unmap_kept) == 0; }
+
+/* The calling thread's kept mappings (made on first use), or NULL. */
+static kept_maps *thread_kept(void)
+{
+	pthread_once(&kept_once, make_kept_key);
+	if (!kept_usable)
+		return NULL;
+	kept_maps *k = pthread_getspecific(kept_key);
+	if (!k && (k = calloc(1, sizeof *k)) && pthread_setspecific(kept_key, k)) {
+		free(k);
+		k = NULL;
+	}
+	return k;
+}
+
+/* A kept mapping of exactly length bytes, taken out of the list; NULL if none. */
+static char *take_kept(size_t length)
+{
+	kept_maps *k = thread_kept();
+	for (int i = 0; k && i < k->n; i++)
+		if (k->length[i] == length) {
+			char *start = k->start[i];
+			k->n--;
+			k->start[i] = k->start[k->n];
+			k->length[i] = k->length[k->n];
+			return start;
+		}
+	return NULL;
+}
+
+/* 1 when the mapping was kept for reuse (else the caller unmaps it). */
+static int keep_mapping(char *start, size_t length)
+{
+	kept_maps *k = thread_kept();
+	if (!k || k->n == KEEP)
+		return 0;
+	k->start[k->n] = start;
+	k->length[k->n] = length;
+	k->n++;
+	return 1;
+}
+
 /* A mapping whose first byte is on a huge-page boundary: the kernel can
  * only use huge pages for the aligned 2 MiB pieces of a mapping. */
 static void *from_mapping(size_t bytes)
@@ -49,6 +120,12 @@ static void *from_mapping(size_t bytes)
 	size_t length = round_up(bytes + ALIGN, HUGE_PAGE);
 	if (length < bytes)
 		return NULL;
+	char *reused = take_kept(length);
+	if (reused) {
+		memset(reused + ALIGN, 0, bytes);
+		((header *)reused)[0] = (header){ reused, length };
+		return reused + ALIGN;
+	}
 	char *raw = mmap(NULL, length + HUGE_PAGE, PROT_READ | PROT_WRITE,
 			 MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
 	if (raw == MAP_FAILED)
@@ -86,8 +163,10 @@ void bs_bigbuf_free(void *p)
 	if (!p)
 		return;
 	header h = ((header *)((char *)p - ALIGN))[0];
-	if (h.length)
-		munmap(h.base, h.length);
-	else
+	if (!h.length)
 		free(h.base);
+#if BIGBUF_MAPS
+	else if (!keep_mapping(h.base, h.length))
+		munmap(h.base, h.length);
+#endif
 }

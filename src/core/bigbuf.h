@@ -5,7 +5,7 @@
  * Why: every fresh 4 KiB page costs a page fault when first touched.  The
  * paper case's trace and FFT workspace are about 1,200 of them; on the
  * virtual machines we measure on, a fault costs about 8 us, which was more
- * than a third of the whole run (doc/speed.md).  A mapping aligned to 2 MiB
+ * than a third of the whole run (README.md, "Speed").  A mapping aligned to 2 MiB
  * and marked MADV_HUGEPAGE faults once per 2 MiB instead.  Where the kernel
  * offers no huge pages the mapping is ordinary memory, faulted page by page
  * as before.  Small requests, and every request under AddressSanitizer
@@ -16,14 +16,16 @@
 
 #include <stddef.h>
 
-/* From this size on a request gets its own huge-page mapping: one 2 MiB
- * fault costs less than the 64 small ones it replaces. */
-#define BS_BIGBUF_MIN_BYTES ((size_t)256 << 10)
+/* From this size on a request gets its own huge-page mapping: here one
+ * 2 MiB fault (about 0.1 ms, zeroing) costs less than the 32 small ones it
+ * replaces (about 0.25 ms); glibc maps requests this large on their own. */
+#define BS_BIGBUF_MIN_BYTES ((size_t)128 << 10)
 
 /*
  * bytes of zeroed memory aligned to 64 bytes (FFTW's SIMD needs 32), or
  * NULL when out of memory or bytes is 0.  Release with bs_bigbuf_free and
- * nothing else.  Thread-safe; keeps no state.
+ * nothing else.  Thread-safe: each thread keeps a few of the mappings it
+ * released for its next requests of the same size (freed when it ends).
  */
 void *bs_bigbuf_alloc(size_t bytes);
 

@@ -50,7 +50,7 @@ static int bench(const char *label, double step, double *first_ms)
 	qsort(ms + 1, REPEATS - 1, sizeof ms[0], cmp_double);
 	double median = ms[REPEATS / 2];
 	printf("  %-34s median %7.2f ms CPU (min %6.2f, max %6.2f)   %6.1f simulated s per CPU s\n",
-	       label, median, ms[1], ms[REPEATS - 1], sc.solver.duration / (median / 1e3));
+	       label, median, ms[1], ms[REPEATS - 1], bs_scenario_duration(&sc) / (median / 1e3));
 	return 0;
 }
 
@@ -59,12 +59,12 @@ int main(void)
 	double first;
 	printf("bench_core: paper case, half-sine 0.5 mm, rk4, 0.7 s, metrics + both spectra, "
 	       "%d runs each\n", REPEATS);
-	if (bench("dt = 1e-5 s (target < 10 ms)", 1e-5, &first))
+	if (bench("dt = 1e-5 s", 1e-5, &first))
 		return 1;
 	printf("  %-34s %7.2f ms CPU (FFTW planner start-up, page faults)\n",
 	       "  first run of the process", first);
 	long rss5 = peak_rss_kib();
-	if (bench("dt = 1e-6 s (target < 60 ms)", 1e-6, NULL))
+	if (bench("dt = 1e-6 s", 1e-6, NULL))
 		return 1;
 	printf("  memory peak (max RSS): %.1f MiB after dt = 1e-5, %.1f MiB after dt = 1e-6\n",
 	       rss5 / 1024.0, peak_rss_kib() / 1024.0);
