@@ -8,6 +8,7 @@
 #include "bs_test.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -181,6 +182,110 @@ static void envelope_hilbert_of_am(void **state)
 }
 
 /* The band-pass is real: a carrier outside the band leaves no envelope. */
+/*
+ * The demod envelope as its definition, one output after another in plain
+ * C, in the order envelope_demod documents: the mean removed, the band
+ * mixed down by the phasor recurrence (exact every 256 samples), the
+ * folded taps in two accumulators (even taps, odd taps) inside the signal,
+ * the plain sum where the taps overhang, 2|z|.  The SIMD paths (SSE2 per
+ * output, AVX2 two outputs a vector) must give these bits.
+ */
+static void demod_reference(const double *x, long n, double fs, double lo, double hi, int order,
+			    double *env)
+{
+	double mean = 0;
+	for (long i = 0; i < n; i++)
+		mean += x[i];
+	mean /= (double)n;
+	double cycles = (lo + hi) / 2 / fs, *z = malloc(2 * (size_t)n * sizeof *z);
+	double h[BS_FIR_ORDER_MAX + 1], sc = cos(-2 * M_PI * cycles), ss = sin(-2 * M_PI * cycles);
+	double pc = 1, ps = 0;
+	for (long k = 0; k < n; k++) {
+		if (k % 256 == 0) {
+			double ph = -2 * M_PI * fmod(cycles * (double)k, 1.0);
+			pc = cos(ph);
+			ps = sin(ph);
+		}
+		double v = x[k] - mean;
+		z[2 * k] = v * pc;
+		z[2 * k + 1] = v * ps;
+		double c = pc * sc - ps * ss;
+		ps = ps * sc + pc * ss;
+		pc = c;
+	}
+	bs_fir_lowpass(order, (hi - lo) / 2 / (fs / 2), h);
+	long half = order / 2;
+	for (long k = 0; k < n; k++) {
+		double re = 0, im = 0;
+		if (order % 2 == 0 && k >= half && k + half < n) {
+			double r2 = 0, i2 = 0;
+			re = h[half] * z[2 * k];
+			im = h[half] * z[2 * k + 1];
+			long j = 0;
+			for (; j + 1 < half; j += 2) {
+				re += h[j] * (z[2 * (k + half - j)] + z[2 * (k - half + j)]);
+				im += h[j] * (z[2 * (k + half - j) + 1] + z[2 * (k - half + j) + 1]);
+				r2 += h[j + 1] * (z[2 * (k + half - j - 1)] + z[2 * (k - half + j + 1)]);
+				i2 += h[j + 1] *
+				      (z[2 * (k + half - j - 1) + 1] + z[2 * (k - half + j + 1) + 1]);
+			}
+			if (j < half) {
+				re += h[j] * (z[2 * (k + half - j)] + z[2 * (k - half + j)]);
+				im += h[j] * (z[2 * (k + half - j) + 1] + z[2 * (k - half + j) + 1]);
+			}
+			re += r2;
+			im += i2;
+		} else {
+			for (long j = 0; j <= order; j++) {
+				long i = k + half - j;
+				if (i >= 0 && i < n) {
+					re += h[j] * z[2 * i];
+					im += h[j] * z[2 * i + 1];
+				}
+			}
+		}
+		env[k] = 2 * sqrt(re * re + im * im);
+	}
+	free(z);
+}
+
+/* Orders even and odd, small and large, odd and even lengths: bit for bit. */
+static void envelope_demod_is_its_definition(void **state)
+{
+	(void)state;
+	const int orders[] = { 50, 2, 3, 51, 200, 1024 };
+	const long lengths[] = { 5000, 4999, 2100 };
+	for (size_t li = 0; li < sizeof lengths / sizeof lengths[0]; li++) {
+		long n = lengths[li];
+		double fs = 20000, *x = malloc((size_t)n * sizeof *x);
+		double *got = malloc((size_t)n * sizeof *got), *want = malloc((size_t)n * sizeof *want);
+		uint64_t r = 7;
+		for (long k = 0; k < n; k++) {
+			r = r * 6364136223846793005u + 1442695040888963407u;
+			x[k] = 0.3 + sin(2 * M_PI * 5100 * (double)k / fs) * (1 + 0.5 * sin(0.07 * k)) +
+			       (double)(r >> 11) / 9007199254740992.0;
+		}
+		bs_error err;
+		bs_fft_ws *ws = bs_fft_ws_new((size_t)n, &err);
+		assert_non_null(ws);
+		for (size_t oi = 0; oi < sizeof orders / sizeof orders[0]; oi++) {
+			bs_envelope_opts o = { .method = BS_ENVELOPE_DEMOD, .fir_order = orders[oi] };
+			bs_spectrum sp = { 0 };
+			assert_int_equal(bs_envelope_spectrum(ws, x, fs, &o, &sp, got, &err), BS_OK);
+			demod_reference(x, n, fs, fs / 4, 3 * fs / 8, orders[oi], want);
+			for (long k = 0; k < n; k++)
+				if (memcmp(&got[k], &want[k], sizeof got[k]))
+					fail_msg("order %d, n %ld, sample %ld: %.17g, definition %.17g",
+						 orders[oi], n, k, got[k], want[k]);
+			bs_spectrum_done(&sp);
+		}
+		bs_fft_ws_free(ws);
+		free(x);
+		free(got);
+		free(want);
+	}
+}
+
 static void envelope_band_rejects_out_of_band(void **state)
 {
 	(void)state;
@@ -348,6 +453,7 @@ int main(void)
 		cmocka_unit_test(fir_matches_scipy_firwin),
 		cmocka_unit_test(envelope_demod_of_am),
 		cmocka_unit_test(envelope_hilbert_of_am),
+		cmocka_unit_test(envelope_demod_is_its_definition),
 		cmocka_unit_test(envelope_band_rejects_out_of_band),
 		cmocka_unit_test(envelope_rejects_absurd_fir_order),
 		cmocka_unit_test(hann_line_reads_sines_anywhere),

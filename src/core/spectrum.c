@@ -15,6 +15,9 @@
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 #include "bearingsim/scenario.h"
 #include "core/bigbuf.h"
@@ -387,10 +390,97 @@ static void fir_edge(const double *z, long n, const double *h, int order, long k
 }
 
 /*
+ * Output k of the convolution inside the signal, the symmetric taps folded
+ * (h[j] = h[order - j]): re and im as one SSE2 pair, in two accumulators
+ * that halve the chain of dependent additions.
+ */
+static inline void fir_interior(const double *z, long k, long half, const double *h, double *re,
+				double *im)
+{
+#ifdef __SSE2__
+	const double *up = z + 2 * (k + half), *down = z + 2 * (k - half);
+	__m128d acc = _mm_mul_pd(_mm_set1_pd(h[half]), _mm_loadu_pd(z + 2 * k));
+	__m128d acc2 = _mm_setzero_pd();
+	long j = 0;
+	for (; j + 1 < half; j += 2) {
+		__m128d p0 = _mm_add_pd(_mm_loadu_pd(up - 2 * j), _mm_loadu_pd(down + 2 * j));
+		__m128d p1 = _mm_add_pd(_mm_loadu_pd(up - 2 * j - 2), _mm_loadu_pd(down + 2 * j + 2));
+		acc = _mm_add_pd(acc, _mm_mul_pd(_mm_set1_pd(h[j]), p0));
+		acc2 = _mm_add_pd(acc2, _mm_mul_pd(_mm_set1_pd(h[j + 1]), p1));
+	}
+	if (j < half)
+		acc = _mm_add_pd(acc, _mm_mul_pd(_mm_set1_pd(h[j]), _mm_add_pd(_mm_loadu_pd(up - 2 * j),
+									  _mm_loadu_pd(down + 2 * j))));
+	acc = _mm_add_pd(acc, acc2);
+	*re = _mm_cvtsd_f64(acc);
+	*im = _mm_cvtsd_f64(_mm_unpackhi_pd(acc, acc));
+#else
+	double r = h[half] * z[2 * k], i = h[half] * z[2 * k + 1], r2 = 0, i2 = 0;
+	long j = 0;
+	for (; j + 1 < half; j += 2) {
+		r += h[j] * (z[2 * (k + half - j)] + z[2 * (k - half + j)]);
+		i += h[j] * (z[2 * (k + half - j) + 1] + z[2 * (k - half + j) + 1]);
+		r2 += h[j + 1] * (z[2 * (k + half - j - 1)] + z[2 * (k - half + j + 1)]);
+		i2 += h[j + 1] * (z[2 * (k + half - j - 1) + 1] + z[2 * (k - half + j + 1) + 1]);
+	}
+	if (j < half) {
+		r += h[j] * (z[2 * (k + half - j)] + z[2 * (k - half + j)]);
+		i += h[j] * (z[2 * (k + half - j) + 1] + z[2 * (k - half + j) + 1]);
+	}
+	*re = r + r2;
+	*im = i + i2;
+#endif
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define BS_HAVE_FIR_AVX2 1
+/*
+ * fir_interior for outputs k and k+1 at once, from k0 while k+1 < k1, and
+ * their envelope: the lower half of each 256-bit vector is output k's SSE2
+ * pair and the upper half output k+1's (their samples are adjacent), so
+ * every operation is fir_interior's, in its order.  Returns the first
+ * output not done.
+ */
+__attribute__((target("avx2"))) static long fir_interior_avx2(const double *z, long k0, long k1,
+							     long half, const double *h,
+							     double *env)
+{
+	long k = k0;
+	for (; k + 1 < k1; k += 2) {
+		const double *up = z + 2 * (k + half), *down = z + 2 * (k - half);
+		__m256d acc = _mm256_mul_pd(_mm256_broadcast_sd(&h[half]),
+					    _mm256_loadu_pd(z + 2 * k));
+		__m256d acc2 = _mm256_setzero_pd();
+		long j = 0;
+		for (; j + 1 < half; j += 2) {
+			__m256d p0 = _mm256_add_pd(_mm256_loadu_pd(up - 2 * j),
+						   _mm256_loadu_pd(down + 2 * j));
+			__m256d p1 = _mm256_add_pd(_mm256_loadu_pd(up - 2 * j - 2),
+						   _mm256_loadu_pd(down + 2 * j + 2));
+			acc = _mm256_add_pd(acc, _mm256_mul_pd(_mm256_broadcast_sd(&h[j]), p0));
+			acc2 = _mm256_add_pd(acc2, _mm256_mul_pd(_mm256_broadcast_sd(&h[j + 1]), p1));
+		}
+		if (j < half)
+			acc = _mm256_add_pd(acc, _mm256_mul_pd(_mm256_broadcast_sd(&h[j]),
+							       _mm256_add_pd(_mm256_loadu_pd(up - 2 * j),
+									     _mm256_loadu_pd(down + 2 * j))));
+		acc = _mm256_add_pd(acc, acc2);
+		_Alignas(32) double out[4];
+		_mm256_store_pd(out, acc);
+		env[k] = 2 * magnitude(out[0], out[1]);
+		env[k + 1] = 2 * magnitude(out[2], out[3]);
+	}
+	return k;
+}
+#endif
+
+/*
  * Complex demodulation: mix the band down to DC, low-pass it with a
  * linear-phase FIR applied as a centred ('same') convolution, and take
  * 2|z|.  Inside the signal the symmetric taps are folded, h[j] = h[order-j],
- * halving the multiplications; re and im are filtered as one SSE2 pair.
+ * halving the multiplications; re and im are filtered as one SSE2 pair
+ * (fir_interior), two outputs at once with AVX2 (the same bits;
+ * tests/test_spectrum.c holds both to the definition).
  */
 static void envelope_demod(bs_fft_ws *ws, const double *x, double fs, double lo,
 			   double hi, int order, double *env)
@@ -415,48 +505,33 @@ static void envelope_demod(bs_fft_ws *ws, const double *x, double fs, double lo,
 	}
 	double h[BS_FIR_ORDER_MAX + 1]; /* order is checked by bs_envelope_spectrum */
 	bs_fir_lowpass(order, (hi - lo) / 2 / (fs / 2), h);
-	long half = order / 2;
+	long half = order / 2, k = 0;
 	int odd_taps = order % 2 == 0; /* a centre tap exists */
-#ifdef __SSE2__
-	__m128d hv[BS_FIR_ORDER_MAX / 2 + 1]; /* taps broadcast once, not per sample */
-	for (long j = 0; j <= half; j++)
-		hv[j] = _mm_set1_pd(h[j]);
-#endif
-	for (long k = 0; k < n; k++) {
-		double re, im;
-		if (k < half || k + half >= n || !odd_taps) {
+	if (!odd_taps) {
+		for (; k < n; k++) {
+			double re, im;
 			fir_edge(z, n, h, order, k, &re, &im);
-		} else {
-#ifdef __SSE2__
-			/* Two accumulators halve the chain of dependent additions. */
-			const double *up = z + 2 * (k + half), *down = z + 2 * (k - half);
-			__m128d acc = _mm_mul_pd(hv[half], _mm_load_pd(z + 2 * k));
-			__m128d acc2 = _mm_setzero_pd();
-			long j = 0;
-			for (; j + 1 < half; j += 2) {
-				__m128d p0 = _mm_add_pd(_mm_load_pd(up - 2 * j), _mm_load_pd(down + 2 * j));
-				__m128d p1 = _mm_add_pd(_mm_load_pd(up - 2 * j - 2),
-							_mm_load_pd(down + 2 * j + 2));
-				acc = _mm_add_pd(acc, _mm_mul_pd(hv[j], p0));
-				acc2 = _mm_add_pd(acc2, _mm_mul_pd(hv[j + 1], p1));
-			}
-			if (j < half)
-				acc = _mm_add_pd(acc, _mm_mul_pd(hv[j], _mm_add_pd(_mm_load_pd(up - 2 * j),
-									  _mm_load_pd(down + 2 * j))));
-			acc = _mm_add_pd(acc, acc2);
-			_Alignas(16) double out[2];
-			_mm_store_pd(out, acc);
-			re = out[0];
-			im = out[1];
-#else
-			re = h[half] * z[2 * k];
-			im = h[half] * z[2 * k + 1];
-			for (long j = 0; j < half; j++) {
-				re += h[j] * (z[2 * (k + half - j)] + z[2 * (k - half + j)]);
-				im += h[j] * (z[2 * (k + half - j) + 1] + z[2 * (k - half + j) + 1]);
-			}
-#endif
+			env[k] = 2 * magnitude(re, im);
 		}
+		return;
+	}
+	for (; k < half && k < n; k++) {
+		double re, im;
+		fir_edge(z, n, h, order, k, &re, &im);
+		env[k] = 2 * magnitude(re, im);
+	}
+#ifdef BS_HAVE_FIR_AVX2
+	if (k + half < n && __builtin_cpu_supports("avx2"))
+		k = fir_interior_avx2(z, k, n - half, half, h, env);
+#endif
+	for (; k + half < n; k++) {
+		double re, im;
+		fir_interior(z, k, half, h, &re, &im);
+		env[k] = 2 * magnitude(re, im);
+	}
+	for (; k < n; k++) {
+		double re, im;
+		fir_edge(z, n, h, order, k, &re, &im);
 		env[k] = 2 * magnitude(re, im);
 	}
 }
