@@ -51,9 +51,14 @@ static void *from_calloc(size_t bytes)
  * thread's mappings are unmapped when it ends.
  */
 #define KEEP 6
+/* At most this much kept per thread: a thread that frees what others
+ * allocated (the workbench's screen thread frees the worker's results)
+ * holds no more than this idle. */
+#define KEEP_BYTES ((size_t)32 << 20)
 
 typedef struct kept_maps {
 	int n;
+	size_t bytes;
 	char *start[KEEP];
 	size_t length[KEEP];
 } kept_maps;
@@ -93,6 +98,7 @@ static char *take_kept(size_t length)
 	for (int i = 0; k && i < k->n; i++)
 		if (k->length[i] == length) {
 			char *start = k->start[i];
+			k->bytes -= length;
 			k->n--;
 			k->start[i] = k->start[k->n];
 			k->length[i] = k->length[k->n];
@@ -105,10 +111,11 @@ static char *take_kept(size_t length)
 static int keep_mapping(char *start, size_t length)
 {
 	kept_maps *k = thread_kept();
-	if (!k || k->n == KEEP)
+	if (!k || k->n == KEEP || length > KEEP_BYTES - k->bytes)
 		return 0;
 	k->start[k->n] = start;
 	k->length[k->n] = length;
+	k->bytes += length;
 	k->n++;
 	return 1;
 }
