@@ -16,10 +16,12 @@
 
 #include <stddef.h>
 
-/* From this size on a request gets its own huge-page mapping: here one
- * 2 MiB fault (about 0.1 ms, zeroing) costs less than the 32 small ones it
- * replaces (about 0.25 ms); glibc maps requests this large on their own. */
-#define BS_BIGBUF_MIN_BYTES ((size_t)128 << 10)
+/* From this size on a request gets its own huge-page mapping, which is
+ * then at least half used.  Smaller ones would be cheaper on huge pages
+ * too (one 2 MiB fault, about 0.1 ms, against 32 small ones, 0.25 ms), but
+ * each would hold 2 MiB resident: the 32 members of an ensemble, with
+ * their 140 KB spectra, took 63 MB instead of 25 MB. */
+#define BS_BIGBUF_MIN_BYTES ((size_t)1 << 20)
 
 /*
  * bytes of zeroed memory aligned to 64 bytes (FFTW's SIMD needs 32), or

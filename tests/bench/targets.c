@@ -3,7 +3,8 @@
  *
  * Every case is a whole process: fork and exec of build/bearingsim (or of
  * the peer), its CPU time (user + sys, from wait4's rusage, children
- * included since a process's threads are in it) and its wall time.  The
+ * included since a process's threads are in it), its wall time and its
+ * peak resident memory (the largest over the rounds).  The
  * cases run in alternating order, ROUNDS rounds after one uncounted warm-up
  * round (page cache, FFTW wisdom cache), and each is reported as the median
  * with its interquartile range, because the machine is shared.
@@ -40,6 +41,7 @@ typedef struct proc_case {
 	const char *args[MAX_ARGS]; /* after the program; NULL-terminated */
 	int peer;                   /* runs the peer instead of bearingsim */
 	double cpu[MAX_ROUNDS], wall[MAX_ROUNDS];
+	long rss_kib;               /* peak resident set, the largest of the rounds */
 } proc_case;
 
 typedef struct stat3 {
@@ -50,18 +52,20 @@ static const char *bearingsim, *peer, *bench_tui, *srcdir;
 static char study_cfg[4096];
 
 static proc_case cases[] = {
-	{ "paper", "run --preset paper", { "run", "--preset", "paper", "--quiet" }, 0, { 0 }, { 0 } },
+	{ "paper", "run --preset paper", { "run", "--preset", "paper", "--quiet" }, 0, { 0 },
+	  { 0 }, 0 },
 	{ "paper_dt1e-6", "run --preset paper --set solver.step_s=1e-6",
-	  { "run", "--preset", "paper", "--set", "solver.step_s=1e-6", "--quiet" }, 0, { 0 }, { 0 } },
-	{ "default_dp54", "run (default scenario, dp54)", { "run", "--quiet" }, 0, { 0 }, { 0 } },
+	  { "run", "--preset", "paper", "--set", "solver.step_s=1e-6", "--quiet" }, 0, { 0 },
+	  { 0 }, 0 },
+	{ "default_dp54", "run (default scenario, dp54)", { "run", "--quiet" }, 0, { 0 }, { 0 }, 0 },
 	{ "ensemble32", "run --preset paper --ensemble 32 --jobs 1",
 	  { "run", "--preset", "paper", "--ensemble", "32", "--jobs", "1", "--quiet" }, 0, { 0 },
-	  { 0 } },
+	  { 0 }, 0 },
 	{ "length_study", "sweep length-study.cfg --ensemble 8 --jobs 2",
-	  { "sweep", study_cfg, "--ensemble", "8", "--jobs", "2", "--quiet" }, 0, { 0 }, { 0 } },
-	{ "info", "info (start-up, nothing simulated)", { "info" }, 0, { 0 }, { 0 } },
-	{ "peer", "peer: straightforward C RK4, dt 1e-5", { "1e-5" }, 1, { 0 }, { 0 } },
-	{ "peer_dt1e-6", "peer: straightforward C RK4, dt 1e-6", { "1e-6" }, 1, { 0 }, { 0 } },
+	  { "sweep", study_cfg, "--ensemble", "8", "--jobs", "2", "--quiet" }, 0, { 0 }, { 0 }, 0 },
+	{ "info", "info (start-up, nothing simulated)", { "info" }, 0, { 0 }, { 0 }, 0 },
+	{ "peer", "peer: straightforward C RK4, dt 1e-5", { "1e-5" }, 1, { 0 }, { 0 }, 0 },
+	{ "peer_dt1e-6", "peer: straightforward C RK4, dt 1e-6", { "1e-6" }, 1, { 0 }, { 0 }, 0 },
 };
 enum { NCASES = sizeof cases / sizeof cases[0] };
 
@@ -81,10 +85,10 @@ static double now(void)
 }
 
 /* Runs prog with args; its stdout goes to out (a file descriptor) or
- * /dev/null.  Fills CPU and wall seconds.  Returns 0, or -1 if it could not
- * run or did not exit 0. */
+ * /dev/null.  Fills CPU and wall seconds and the peak resident set (KiB).
+ * Returns 0, or -1 if it could not run or did not exit 0. */
 static int run_process(const char *prog, const char *const *args, int out, double *cpu,
-		       double *wall)
+		       double *wall, long *rss_kib)
 {
 	const char *argv[MAX_ARGS + 2] = { prog };
 	for (int i = 0; args[i]; i++)
@@ -108,19 +112,23 @@ static int run_process(const char *prog, const char *const *args, int out, doubl
 	*wall = now() - t0;
 	*cpu = (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
 	       (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
+	*rss_kib = ru.ru_maxrss;
 	return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
 }
 
 static int run_case(proc_case *c, int round)
 {
 	double cpu, wall;
-	if (run_process(c->peer ? peer : bearingsim, c->args, -1, &cpu, &wall)) {
+	long rss;
+	if (run_process(c->peer ? peer : bearingsim, c->args, -1, &cpu, &wall, &rss)) {
 		fprintf(stderr, "targets: \"%s\" failed\n", c->label);
 		return -1;
 	}
 	if (round >= 0) {
 		c->cpu[round] = cpu * 1e3;
 		c->wall[round] = wall * 1e3;
+		if (rss > c->rss_kib)
+			c->rss_kib = rss;
 	}
 	return 0;
 }
@@ -148,7 +156,8 @@ static int capture(const char *prog, const char *const *args, char *buf, size_t 
 		return -1;
 	unlink(path);
 	double cpu, wall;
-	int rc = run_process(prog, args, fd, &cpu, &wall);
+	long rss;
+	int rc = run_process(prog, args, fd, &cpu, &wall, &rss);
 	ssize_t got = rc ? -1 : pread(fd, buf, cap - 1, 0);
 	close(fd);
 	if (got < 0)
@@ -263,13 +272,14 @@ int main(int argc, char **argv)
 		return 1;
 	}
 
-	printf("\n  %-48s %22s %22s\n", "case", "CPU ms (IQR)", "wall ms (IQR)");
+	printf("\n  %-48s %22s %22s %8s\n", "case", "CPU ms (IQR)", "wall ms (IQR)", "peak MiB");
 	stat3 cpu[NCASES], wall[NCASES];
 	for (int i = 0; i < NCASES; i++) {
 		cpu[i] = stats(cases[i].cpu, rounds);
 		wall[i] = stats(cases[i].wall, rounds);
-		printf("  %-48s %8.2f (%5.2f-%6.2f) %8.2f (%5.2f-%6.2f)\n", cases[i].label,
-		       cpu[i].median, cpu[i].q1, cpu[i].q3, wall[i].median, wall[i].q1, wall[i].q3);
+		printf("  %-48s %8.2f (%5.2f-%6.2f) %8.2f (%5.2f-%6.2f) %8.1f\n", cases[i].label,
+		       cpu[i].median, cpu[i].q1, cpu[i].q3, wall[i].median, wall[i].q1, wall[i].q3,
+		       cases[i].rss_kib / 1024.0);
 	}
 	stat3 paper = cpu[find("paper") - cases], peer5 = cpu[find("peer") - cases];
 	stat3 fine = cpu[find("paper_dt1e-6") - cases], dp54 = cpu[find("default_dp54") - cases];
@@ -325,9 +335,10 @@ int main(int argc, char **argv)
 	for (int i = 0; i < NCASES; i++)
 		fprintf(fp,
 			"    \"%s\": {\"cpu_ms\": %.4g, \"cpu_q1\": %.4g, \"cpu_q3\": %.4g, "
-			"\"wall_ms\": %.4g, \"wall_q1\": %.4g, \"wall_q3\": %.4g}%s\n",
+			"\"wall_ms\": %.4g, \"wall_q1\": %.4g, \"wall_q3\": %.4g, "
+			"\"peak_rss_kib\": %ld}%s\n",
 			cases[i].key, cpu[i].median, cpu[i].q1, cpu[i].q3, wall[i].median, wall[i].q1,
-			wall[i].q3, i + 1 < NCASES ? "," : "");
+			wall[i].q3, cases[i].rss_kib, i + 1 < NCASES ? "," : "");
 	fprintf(fp, "  },\n  \"targets\": [\n");
 	for (int i = 0; i < NT; i++)
 		json_target(fp, &t[i], i + 1 == NT);
