@@ -124,9 +124,7 @@ static int keep_mapping(char *start, size_t length)
  * only use huge pages for the aligned 2 MiB pieces of a mapping. */
 static void *from_mapping(size_t bytes)
 {
-	size_t length = round_up(bytes + ALIGN, HUGE_PAGE);
-	if (length < bytes)
-		return NULL;
+	size_t length = round_up(bytes + ALIGN, HUGE_PAGE); /* bs_bigbuf_alloc bounds bytes */
 	char *reused = take_kept(length);
 	if (reused) {
 		memset(reused + ALIGN, 0, bytes);
@@ -138,11 +136,10 @@ static void *from_mapping(size_t bytes)
 	if (raw == MAP_FAILED)
 		return NULL;
 	char *start = (char *)round_up((uintptr_t)raw, HUGE_PAGE);
-	if (start > raw)
-		munmap(raw, (size_t)(start - raw));
-	size_t tail = (size_t)(raw + length + HUGE_PAGE - (start + length));
-	if (tail)
-		munmap(start + length, tail);
+	size_t head = (size_t)(start - raw); /* < HUGE_PAGE: the rest of the spare is after */
+	if (head)
+		munmap(raw, head);
+	munmap(start + length, HUGE_PAGE - head);
 #ifdef MADV_HUGEPAGE
 	madvise(start, length, MADV_HUGEPAGE); /* advice: refused is fine */
 #endif

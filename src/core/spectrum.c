@@ -104,9 +104,9 @@ static inline double magnitude(double re, double im)
 int bs_spectrum_init(bs_spectrum *sp, size_t bins, double df)
 {
 	/* Large at fine steps (175,001 bins at dt 1e-6): a big buffer. */
-	if (bins > SIZE_MAX / sizeof *sp->amp)
-		bins = SIZE_MAX; /* refused below */
-	sp->amp = bs_bigbuf_alloc((bins ? bins : 1) * sizeof *sp->amp);
+	sp->amp = bins <= SIZE_MAX / sizeof *sp->amp
+			  ? bs_bigbuf_alloc((bins ? bins : 1) * sizeof *sp->amp)
+			  : NULL;
 	sp->n = sp->amp ? bins : 0;
 	sp->df = df;
 	sp->window = BS_WINDOW_RECT;
@@ -432,6 +432,17 @@ static inline void fir_interior(const double *z, long k, long half, const double
 #endif
 }
 
+/* The envelope 2|z * h| at outputs from .. to-1 by fir_edge. */
+static void fir_edges(const double *z, long n, const double *h, int order, long from, long to,
+		      double *env)
+{
+	for (long k = from; k < to; k++) {
+		double re, im;
+		fir_edge(z, n, h, order, k, &re, &im);
+		env[k] = 2 * magnitude(re, im);
+	}
+}
+
 #if defined(__x86_64__) && defined(__GNUC__)
 #define BS_HAVE_FIR_AVX2 1
 /*
@@ -505,21 +516,12 @@ static void envelope_demod(bs_fft_ws *ws, const double *x, double fs, double lo,
 	}
 	double h[BS_FIR_ORDER_MAX + 1]; /* order is checked by bs_envelope_spectrum */
 	bs_fir_lowpass(order, (hi - lo) / 2 / (fs / 2), h);
-	long half = order / 2, k = 0;
-	int odd_taps = order % 2 == 0; /* a centre tap exists */
-	if (!odd_taps) {
-		for (; k < n; k++) {
-			double re, im;
-			fir_edge(z, n, h, order, k, &re, &im);
-			env[k] = 2 * magnitude(re, im);
-		}
+	long half = order / 2, k = half < n ? half : n;
+	if (order % 2 != 0) { /* no centre tap: the taps do not fold */
+		fir_edges(z, n, h, order, 0, n, env);
 		return;
 	}
-	for (; k < half && k < n; k++) {
-		double re, im;
-		fir_edge(z, n, h, order, k, &re, &im);
-		env[k] = 2 * magnitude(re, im);
-	}
+	fir_edges(z, n, h, order, 0, k, env);
 #ifdef BS_HAVE_FIR_AVX2
 	if (k + half < n && __builtin_cpu_supports("avx2"))
 		k = fir_interior_avx2(z, k, n - half, half, h, env);
@@ -529,11 +531,7 @@ static void envelope_demod(bs_fft_ws *ws, const double *x, double fs, double lo,
 		fir_interior(z, k, half, h, &re, &im);
 		env[k] = 2 * magnitude(re, im);
 	}
-	for (; k < n; k++) {
-		double re, im;
-		fir_edge(z, n, h, order, k, &re, &im);
-		env[k] = 2 * magnitude(re, im);
-	}
+	fir_edges(z, n, h, order, k, n, env);
 }
 
 /* |analytic signal|, optionally after an ideal band-pass [lo, hi]. */

@@ -2,7 +2,6 @@
 #include "bearingsim/velocity.h"
 
 #include <math.h>
-#include <stdlib.h>
 
 #include "bearingsim/scenario.h"
 #include "bearingsim/window.h"
